@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(saw_feed_controller VERSION 0.1.0 LANGUAGES CXX)
+
+# Firmware code is freestanding C++20: no heap, no exceptions, no RTTI, and only the
+# compiler's freestanding headers (<cstdint>, <limits>, <type_traits>, <bit>, ...).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(SawWarnings)
+
+option(SAW_BUILD_TESTS "Build host unit tests and benchmarks" ON)
+option(SAW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SAW_FP_TRAPS "Trap on invalid, divide-by-zero and overflow in the test main" OFF)
+
+if(CMAKE_CROSSCOMPILING)
+  set(SAW_BUILD_TESTS OFF)
+endif()
+
+if(SAW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(control)
+add_subdirectory(identification)
+
+if(SAW_BUILD_TESTS)
+  enable_testing()
+  include(SawTest)
+  add_subdirectory(tests)
+endif()
+
+if(CMAKE_CROSSCOMPILING)
+  include(SawTargetSize)
+  saw_print_size(control identification)
+endif()

@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(loop_benchmarks loop_benchmarks.cpp)
+saw_set_warnings(loop_benchmarks)
+target_link_libraries(loop_benchmarks PRIVATE control identification benchmark::benchmark
+                                              benchmark::benchmark_main)
