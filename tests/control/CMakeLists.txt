@@ -2,6 +2,8 @@
 add_library(control_test_reference STATIC paper_criterion.cpp)
 target_link_libraries(control_test_reference PUBLIC control Eigen3::Eigen)
 saw_set_warnings(control_test_reference)
+# The reference optimiser runs thousands of simulations; optimise it in every preset.
+target_compile_options(control_test_reference PRIVATE -O2)
 
 saw_add_test(numeric_test SOURCES numeric_test.cpp LIBS control)
 saw_add_test(tuning_model_test SOURCES tuning_model_test.cpp LIBS control)

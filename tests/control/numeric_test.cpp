@@ -54,8 +54,9 @@ TEST(Numeric, LogMatchesLibm) {
     worst_double = std::max(worst_double, std::abs(control::log(x) - std::log(x)) /
                                               std::max(1.0, std::abs(std::log(x))));
     const auto xf = static_cast<float>(std::pow(10.0, exponent(rng) / 8.0));
-    worst_float = std::max(worst_float, static_cast<double>(std::abs(control::log(xf) - std::log(xf)) /
-                                                            std::max(1.0F, std::abs(std::log(xf)))));
+    worst_float =
+        std::max(worst_float, static_cast<double>(std::abs(control::log(xf) - std::log(xf)) /
+                                                  std::max(1.0F, std::abs(std::log(xf)))));
   }
   EXPECT_LT(worst_double, 4e-16);
   EXPECT_LT(worst_float, 3e-7);
@@ -69,7 +70,8 @@ TEST(Numeric, ExprelIsAccurateAcrossZero) {
     const double want = (z == 0.0) ? 1.0 : std::expm1(z) / z;
     EXPECT_NEAR(control::exprel(z) / want, 1.0, 1e-15) << z;
     const auto zf = static_cast<float>(z);
-    const double want_f = (zf == 0.0F) ? 1.0 : std::expm1(static_cast<double>(zf)) / static_cast<double>(zf);
+    const double want_f =
+        (zf == 0.0F) ? 1.0 : std::expm1(static_cast<double>(zf)) / static_cast<double>(zf);
     EXPECT_NEAR(static_cast<double>(control::exprel(zf)) / want_f, 1.0, 3e-7) << z;
   }
 }

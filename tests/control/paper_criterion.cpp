@@ -3,7 +3,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <random>
+#include <vector>
 
 namespace saw::test {
 namespace {
@@ -11,59 +13,80 @@ namespace {
 constexpr double kDivergedCost = 1e30;
 constexpr double kDivergedValue = 1e12;
 
-Eigen::VectorXd multiply(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  Eigen::VectorXd c = Eigen::VectorXd::Zero(a.size() + b.size() - 1);
-  for (Eigen::Index i = 0; i < a.size(); ++i) {
-    c.segment(i, b.size()) += a(i) * b;
+// Polynomials in q^-1 of degree at most 7, coefficient i of q^-i. Plain arrays keep the
+// reference fast enough for thousands of Nelder-Mead evaluations in a sanitizer build.
+struct Polynomial {
+  std::array<double, 8> c{};
+  std::size_t size = 0;
+};
+
+Polynomial polynomial(std::initializer_list<double> coefficients) {
+  Polynomial p;
+  for (double v : coefficients) {
+    p.c[p.size++] = v;
   }
-  return c;
+  return p;
 }
 
-Eigen::VectorXd add(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  Eigen::VectorXd c = Eigen::VectorXd::Zero(std::max(a.size(), b.size()));
-  c.head(a.size()) += a;
-  c.head(b.size()) += b;
-  return c;
+Polynomial multiply(const Polynomial& a, const Polynomial& b) {
+  Polynomial out;
+  out.size = a.size + b.size - 1;
+  for (std::size_t i = 0; i < a.size; ++i) {
+    for (std::size_t j = 0; j < b.size; ++j) {
+      out.c[i + j] += a.c[i] * b.c[j];
+    }
+  }
+  return out;
 }
 
-// y = (num / den) x from rest; false if |y| passes kDivergedValue.
-bool filter(const Eigen::VectorXd& num, const Eigen::VectorXd& den, const Eigen::VectorXd& x,
-            Eigen::VectorXd& y) {
-  y = Eigen::VectorXd::Zero(x.size());
-  for (Eigen::Index k = 0; k < x.size(); ++k) {
+Polynomial add(const Polynomial& a, const Polynomial& b) {
+  Polynomial out;
+  out.size = std::max(a.size, b.size);
+  for (std::size_t i = 0; i < out.size; ++i) {
+    out.c[i] = (i < a.size ? a.c[i] : 0.0) + (i < b.size ? b.c[i] : 0.0);
+  }
+  return out;
+}
+
+// Sum of squares of y = (num / den) x for a constant x from k = 0 to horizon, from
+// rest; false if |y| passes kDivergedValue.
+bool step_energy(const Polynomial& num, const Polynomial& den, double x, int horizon,
+                 double& energy) {
+  std::vector<double> y(static_cast<std::size_t>(horizon) + 1, 0.0);
+  energy = 0.0;
+  for (std::size_t k = 0; k < y.size(); ++k) {
     double acc = 0.0;
-    for (Eigen::Index i = 0; i < num.size() && i <= k; ++i) {
-      acc += num(i) * x(k - i);
+    for (std::size_t i = 0; i < num.size && i <= k; ++i) {
+      acc += num.c[i] * x;
     }
-    for (Eigen::Index i = 1; i < den.size() && i <= k; ++i) {
-      acc -= den(i) * y(k - i);
+    for (std::size_t i = 1; i < den.size && i <= k; ++i) {
+      acc -= den.c[i] * y[k - i];
     }
-    y(k) = acc / den(0);
-    if (!(std::abs(y(k)) < kDivergedValue)) {
+    y[k] = acc / den.c[0];
+    if (!(std::abs(y[k]) < kDivergedValue)) {
       return false;
     }
+    energy += y[k] * y[k];
   }
   return true;
 }
 
 struct Polynomials {
-  Eigen::VectorXd aq;   // A (1 - q^-1)
-  Eigen::VectorXd den;  // A (1 - q^-1) + q^-1 B P
-  Eigen::VectorXd p;
+  Polynomial aq;   // A (1 - q^-1)
+  Polynomial den;  // A (1 - q^-1) + q^-1 B P
+  Polynomial p;
 };
 
 Polynomials closed_loop(const control::TuningModel<double>& m, const Coefficients& p,
                         const CriterionSetup& s) {
   const double gain = s.speed_loop_gain * s.kj_a_per_rpm;
-  Eigen::VectorXd a(3), q(2), delayed_b(3), pp(3);
-  a << 1.0, m.a1, m.a2;
-  q << 1.0, -1.0;
-  delayed_b << 0.0, gain * m.b0, gain * m.b1;
-  pp << p[0], p[1], p[2];
+  const Polynomial a = polynomial({1.0, m.a1, m.a2});
+  const Polynomial q = polynomial({1.0, -1.0});
+  const Polynomial delayed_b = polynomial({0.0, gain * m.b0, gain * m.b1});
   Polynomials out;
+  out.p = polynomial({p[0], p[1], p[2]});
   out.aq = multiply(a, q);
-  out.den = add(out.aq, multiply(delayed_b, pp));
-  out.p = pp;
+  out.den = add(out.aq, multiply(delayed_b, out.p));
   return out;
 }
 
@@ -72,93 +95,115 @@ Polynomials closed_loop(const control::TuningModel<double>& m, const Coefficient
 double paper_cost(const control::TuningModel<double>& m, const Coefficients& p,
                   const CriterionSetup& s) {
   const Polynomials poly = closed_loop(m, p, s);
-  const Eigen::VectorXd step = Eigen::VectorXd::Constant(s.horizon + 1, s.current_base_a);
-  Eigen::VectorXd e;
-  Eigen::VectorXd du;
-  if (!filter(poly.aq, poly.den, step, e) || !filter(multiply(poly.aq, poly.p), poly.den, step, du)) {
+  double e_energy = 0.0;
+  double du_energy = 0.0;
+  if (!step_energy(poly.aq, poly.den, s.current_base_a, s.horizon, e_energy) ||
+      !step_energy(multiply(poly.aq, poly.p), poly.den, s.current_base_a, s.horizon, du_energy)) {
     return kDivergedCost;
   }
-  return (e / s.current_base_a).squaredNorm() +
-         s.control_weight * (du / s.speed_base_rpm).squaredNorm();
+  return e_energy / (s.current_base_a * s.current_base_a) +
+         s.control_weight * du_energy / (s.speed_base_rpm * s.speed_base_rpm);
 }
 
 double largest_pole_modulus(const control::TuningModel<double>& m, const Coefficients& p,
                             const CriterionSetup& s) {
-  const Eigen::VectorXd den = closed_loop(m, p, s).den;
-  const Eigen::Index n = den.size() - 1;
+  const Polynomial den = closed_loop(m, p, s).den;
+  const auto n = static_cast<Eigen::Index>(den.size - 1);
   Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(n, n);
-  companion.row(0) = -den.tail(n).transpose() / den(0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    companion(0, i) = -den.c[static_cast<std::size_t>(i) + 1] / den.c[0];
+  }
   companion.block(1, 0, n - 1, n - 1).setIdentity();
   return companion.eigenvalues().cwiseAbs().maxCoeff();
 }
 
 namespace {
 
-Coefficients nelder_mead(const control::TuningModel<double>& m, const CriterionSetup& s,
-                         Coefficients start, double step) {
-  constexpr std::size_t kVertices = 4;
-  std::array<Coefficients, kVertices> x;
-  std::array<double, kVertices> f;
-  const auto cost = [&](const Coefficients& c) { return paper_cost(m, c, s); };
-  for (std::size_t i = 0; i < kVertices; ++i) {
-    x[i] = start;
-    if (i > 0) {
-      x[i][i - 1] += step;
-    }
-    f[i] = cost(x[i]);
-  }
-  for (int iteration = 0; iteration < 20000; ++iteration) {
+constexpr std::size_t kVertices = 4;
+
+struct Simplex {
+  std::array<Coefficients, kVertices> x{};
+  std::array<double, kVertices> f{};
+
+  void sort() {
     std::array<std::size_t, kVertices> order = {0, 1, 2, 3};
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f[a] < f[b]; });
+    std::sort(order.begin(), order.end(),
+              [this](std::size_t a, std::size_t b) { return f[a] < f[b]; });
     const auto xs = x;
     const auto fs = f;
     for (std::size_t i = 0; i < kVertices; ++i) {
       x[i] = xs[order[i]];
       f[i] = fs[order[i]];
     }
-    if (f[3] - f[0] < 1e-15 * std::max(1.0, f[0])) {
-      break;
-    }
+  }
+
+  // The point centroid + t (worst - centroid), centroid of all but the worst vertex.
+  Coefficients along(double t) const {
     Coefficients centroid{};
-    for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t i = 0; i + 1 < kVertices; ++i) {
       for (std::size_t j = 0; j < 3; ++j) {
         centroid[j] += x[i][j] / 3.0;
       }
     }
-    const auto along = [&](double t) {
-      Coefficients c;
-      for (std::size_t j = 0; j < 3; ++j) {
-        c[j] = centroid[j] + t * (x[3][j] - centroid[j]);
-      }
-      return c;
-    };
-    const Coefficients reflected = along(-1.0);
-    const double fr = cost(reflected);
-    if (fr < f[0]) {
-      const Coefficients expanded = along(-2.0);
-      const double fe = cost(expanded);
-      x[3] = fe < fr ? expanded : reflected;
-      f[3] = std::min(fe, fr);
-    } else if (fr < f[2]) {
-      x[3] = reflected;
-      f[3] = fr;
-    } else {
-      const Coefficients contracted = along(fr < f[3] ? -0.5 : 0.5);
-      const double fc = cost(contracted);
-      if (fc < std::min(fr, f[3])) {
-        x[3] = contracted;
-        f[3] = fc;
-      } else {
-        for (std::size_t i = 1; i < kVertices; ++i) {
-          for (std::size_t j = 0; j < 3; ++j) {
-            x[i][j] = x[0][j] + 0.5 * (x[i][j] - x[0][j]);
-          }
-          f[i] = cost(x[i]);
-        }
-      }
+    Coefficients c{};
+    for (std::size_t j = 0; j < 3; ++j) {
+      c[j] = centroid[j] + t * (x[3][j] - centroid[j]);
     }
+    return c;
   }
-  return x[static_cast<std::size_t>(std::min_element(f.begin(), f.end()) - f.begin())];
+};
+
+template <typename Cost>
+void nelder_mead_step(Simplex& s, const Cost& cost) {
+  const Coefficients reflected = s.along(-1.0);
+  const double fr = cost(reflected);
+  if (fr < s.f[0]) {
+    const Coefficients expanded = s.along(-2.0);
+    const double fe = cost(expanded);
+    s.x[3] = fe < fr ? expanded : reflected;
+    s.f[3] = std::min(fe, fr);
+    return;
+  }
+  if (fr < s.f[2]) {
+    s.x[3] = reflected;
+    s.f[3] = fr;
+    return;
+  }
+  const Coefficients contracted = s.along(fr < s.f[3] ? -0.5 : 0.5);
+  const double fc = cost(contracted);
+  if (fc < std::min(fr, s.f[3])) {
+    s.x[3] = contracted;
+    s.f[3] = fc;
+    return;
+  }
+  for (std::size_t i = 1; i < kVertices; ++i) {  // shrink towards the best
+    for (std::size_t j = 0; j < 3; ++j) {
+      s.x[i][j] = s.x[0][j] + 0.5 * (s.x[i][j] - s.x[0][j]);
+    }
+    s.f[i] = cost(s.x[i]);
+  }
+}
+
+Coefficients nelder_mead(const control::TuningModel<double>& m, const CriterionSetup& setup,
+                         const Coefficients& start, double step) {
+  const auto cost = [&](const Coefficients& c) { return paper_cost(m, c, setup); };
+  Simplex s;
+  for (std::size_t i = 0; i < kVertices; ++i) {
+    s.x[i] = start;
+    if (i > 0) {
+      s.x[i][i - 1] += step;
+    }
+    s.f[i] = cost(s.x[i]);
+  }
+  for (int iteration = 0; iteration < 5000; ++iteration) {
+    s.sort();
+    if (s.f[3] - s.f[0] < 1e-13 * std::max(1.0, s.f[0])) {
+      break;
+    }
+    nelder_mead_step(s, cost);
+  }
+  s.sort();
+  return s.x[0];
 }
 
 }  // namespace

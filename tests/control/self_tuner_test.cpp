@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include "paper_criterion.hpp"
 
@@ -45,13 +47,12 @@ TYPED_TEST(SelfTunerAccuracy, WithinHalfPercentOfReferenceOptimum) {
     ASSERT_EQ(tuner.configure(config_with_speed_loop<Scalar>(tn)), control::TunerError::none);
     const auto config_double = config_with_speed_loop<double>(tn);
     const auto model = control::discretise_tuning_model(0.04, tn, 0.15).model;
-    double worst_excess = 0.0;
+    double worst_excess = -1.0;  // tuned J / reference J - 1, largest over the sweep
     for (double factor : {0.2, 0.3, 0.45, 0.7, 1.0, 1.4, 2.0, 3.0, 4.0, 5.0}) {
       const double kj = factor * kNominalKj;
       const auto result = tuner.tune(static_cast<Scalar>(kj));
       ASSERT_EQ(result.status, control::TuneStatus::ok) << "K_j x" << factor;
-      const saw::test::Coefficients p{result.coefficients.p0, result.coefficients.p1,
-                                      result.coefficients.p2};
+      const saw::test::Coefficients p = saw::test::as_coefficients(result.coefficients);
       const auto setup = setup_for(kj, config_double);
       const double tuned = saw::test::paper_cost(model, p, setup);
       const auto reference = saw::test::reference_optimum(model, setup);
@@ -61,8 +62,10 @@ TYPED_TEST(SelfTunerAccuracy, WithinHalfPercentOfReferenceOptimum) {
       // The tuner's own J, in per-unit, is the one the reference computes.
       EXPECT_NEAR(result.cost_pu, tuned, 1e-3 * tuned);
     }
-    testing::Test::RecordProperty("worst_excess_T_N_ms_" + std::to_string(static_cast<int>(tn * 1000)),
-                   std::to_string(worst_excess));
+    std::ostringstream excess;
+    excess << std::scientific << std::setprecision(3) << worst_excess;
+    testing::Test::RecordProperty(
+        "worst_excess_T_N_ms_" + std::to_string(static_cast<int>(tn * 1000)), excess.str());
   }
 }
 
@@ -71,13 +74,12 @@ TEST(SelfTuner, EveryReturnedCoefficientSetIsStableOverADenseSweep) {
   ASSERT_EQ(tuner.configure({}), control::TunerError::none);
   const auto model = control::discretise_tuning_model(0.04, 0.05, 0.15).model;
   saw::test::CriterionSetup setup;
-  for (double log_factor = -3.0; log_factor <= 3.0; log_factor += 0.01) {
-    setup.kj_a_per_rpm = kNominalKj * std::pow(10.0, log_factor);
+  for (int step = -300; step <= 300; ++step) {  // K_j from 1e-3x to 1e3x nominal
+    setup.kj_a_per_rpm = kNominalKj * std::pow(10.0, step / 100.0);
     const auto result = tuner.tune(static_cast<float>(setup.kj_a_per_rpm));
     ASSERT_TRUE(result.status == control::TuneStatus::ok ||
                 result.status == control::TuneStatus::extrapolated);
-    const saw::test::Coefficients p{result.coefficients.p0, result.coefficients.p1,
-                                    result.coefficients.p2};
+    const saw::test::Coefficients p = saw::test::as_coefficients(result.coefficients);
     ASSERT_LT(saw::test::largest_pole_modulus(model, p, setup), 0.98 + 1e-5)
         << "K_j = " << setup.kj_a_per_rpm;
   }
@@ -135,8 +137,8 @@ TEST(SelfTuner, BadEstimatesKeepTheLastStableCoefficients) {
 TEST(SelfTuner, OutsideTheTableIsExtrapolatedAndStillStable) {
   control::SelfTuner<float> tuner;
   ASSERT_EQ(tuner.configure({}), control::TunerError::none);
-  EXPECT_EQ(tuner.tune(5.0F).status, control::TuneStatus::extrapolated);     // w < 1e-4
-  EXPECT_EQ(tuner.tune(1e-4F).status, control::TuneStatus::extrapolated);    // w > 1e2
+  EXPECT_EQ(tuner.tune(5.0F).status, control::TuneStatus::extrapolated);   // w < 1e-4
+  EXPECT_EQ(tuner.tune(1e-4F).status, control::TuneStatus::extrapolated);  // w > 1e2
   control::SelfTunerConfig<float> no_weight;
   no_weight.control_weight = 0.0F;  // r = 0: pure error, the table's low end
   ASSERT_EQ(tuner.configure(no_weight), control::TunerError::none);

@@ -54,9 +54,9 @@ TEST(SpeedLoopDesign, MinimumResonanceDesignHasItsTextbookProperties) {
     ASSERT_TRUE(d.valid);
     EXPECT_NEAR(d.integral_time_s, h * kSmallTimeConstantS, 1e-12);
     // The criterion's defining property: the smallest possible peak, (h + 1) / (h - 1).
-    EXPECT_NEAR(resonance_peak(d.gain, d.integral_time_s, kAccelerationRpmPerSPerUnit,
-                               kSmallTimeConstantS),
-                (h + 1.0) / (h - 1.0), 2e-3)
+    EXPECT_NEAR(
+        resonance_peak(d.gain, d.integral_time_s, kAccelerationRpmPerSPerUnit, kSmallTimeConstantS),
+        (h + 1.0) / (h - 1.0), 2e-3)
         << "h = " << h;
     // And the phase margin of the asymptotic crossover (h + 1) / (2 h T_sigma), to 1.5 deg.
     const double asymptotic =
@@ -106,7 +106,8 @@ struct StepRun {
 };
 
 StepRun speed_step(double kn, double tau, double step_rpm, double limit_a, double seconds) {
-  control::IncrementalPi<float> pi({static_cast<float>(kn), static_cast<float>(tau),
+  control::IncrementalPi<float> pi({static_cast<float>(kn),
+                                    static_cast<float>(tau),
                                     static_cast<float>(kSpeedPeriodS),
                                     {static_cast<float>(-limit_a), static_cast<float>(limit_a)}});
   EXPECT_EQ(pi.config_error(), control::PiConfigError::none);
@@ -157,8 +158,8 @@ TEST(SpeedPiClosedLoop, SaturatedStepRecoversWithoutWindup) {
 TEST(SpeedPi, LeavesTheLimitOnTheFirstSignChangeAndInitialisesBumplessly) {
   const auto d = control::design_symmetric_optimum<double>(
       {kAccelerationRpmPerSPerUnit, kSmallTimeConstantS}, 5.0);
-  control::IncrementalPi<float> pi({static_cast<float>(d.gain), static_cast<float>(d.integral_time_s),
-                                    0.005F, {-50.0F, 50.0F}});
+  control::IncrementalPi<float> pi(
+      {static_cast<float>(d.gain), static_cast<float>(d.integral_time_s), 0.005F, {-50.0F, 50.0F}});
   pi.initialise(12.0F, 3.0F);
   const float first = pi.step(3.0F);
   // Only the integral part: kn T / tau_n e.

@@ -57,9 +57,8 @@ TEST_P(TuningModelAgainstMatrixExponential, MatchesInFloat) {
   const auto result = control::discretise_tuning_model(
       static_cast<float>(kPeriodS), static_cast<float>(tn), static_cast<float>(kLoadTimeConstantS));
   ASSERT_EQ(result.error, control::ModelError::none);
-  const Reference want = matrix_exponential_reference(static_cast<float>(kPeriodS),
-                                                      static_cast<float>(tn),
-                                                      static_cast<float>(kLoadTimeConstantS));
+  const Reference want = matrix_exponential_reference(
+      static_cast<float>(kPeriodS), static_cast<float>(tn), static_cast<float>(kLoadTimeConstantS));
   expect_relative(result.model.a1, want.a1, 2e-6, "a1", tn);
   expect_relative(result.model.a2, want.a2, 2e-6, "a2", tn);
   expect_relative(result.model.b0, want.b0, 2e-5, "b0", tn);
@@ -69,8 +68,7 @@ TEST_P(TuningModelAgainstMatrixExponential, MatchesInFloat) {
 // 20, 50 and 80 ms as in the digest, a fast and a slow one, and T_N equal to T_j and
 // within a part in 10^7 of it, where the paper's closed form divides 0 by 0.
 INSTANTIATE_TEST_SUITE_P(SpeedLoopTimeConstants, TuningModelAgainstMatrixExponential,
-                         testing::Values(0.005, 0.02, 0.05, 0.08, 0.15, 0.15 * (1.0 + 1e-7),
-                                         0.4));
+                         testing::Values(0.005, 0.02, 0.05, 0.08, 0.15, 0.15 * (1.0 + 1e-7), 0.4));
 
 TEST(TuningModel, PaperClosedFormsForB0B1A1AreTheZeroOrderHoldOnes) {
   for (double tn : {0.02, 0.05, 0.08}) {

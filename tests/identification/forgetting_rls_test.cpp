@@ -58,9 +58,9 @@ double worst_relative_error(double rho, unsigned seed, std::size_t length) {
       std::numeric_limits<Scalar>::min(), identification::ForgettingRls<Scalar>::kMaxCovariance};
   double worst = 0.0;
   for (std::size_t k = 0; k < length; ++k) {
-    const auto proposal = rls.propose(static_cast<Scalar>(rows[k].phi),
-                                      static_cast<Scalar>(rows[k].y), static_cast<Scalar>(rho),
-                                      unbounded);
+    const auto proposal =
+        rls.propose(static_cast<Scalar>(rows[k].phi), static_cast<Scalar>(rows[k].y),
+                    static_cast<Scalar>(rho), unbounded);
     EXPECT_EQ(proposal.result, identification::RlsStepResult::ok);
     rls.commit(proposal);
     const double want = weighted_batch(rows, k + 1, rho, theta0, p0);

@@ -123,7 +123,8 @@ TYPED_TEST(KjEstimatorAgainstEigen, RecursiveEstimateIsWeightedBatchLeastSquares
       }
       const Eigen::MatrixXd a = w.cwiseProduct(rows.phi.head(n));
       const double want = a.colPivHouseholderQr().solve(w.cwiseProduct(rows.y.head(n)))(0);
-      worst = std::max(worst, std::abs(static_cast<double>(estimator.kj_a_per_rpm()) - want) / want);
+      worst =
+          std::max(worst, std::abs(static_cast<double>(estimator.kj_a_per_rpm()) - want) / want);
     }
     EXPECT_LT(worst, tolerance) << "seed " << seed;
   }
@@ -136,9 +137,9 @@ TEST(KjEstimator, FreezesWithoutExcitationAndDoesNotCountThoseRows) {
     return estimator.update({static_cast<float>(plant.advance(n)), static_cast<float>(n)}, e);
   };
   EXPECT_EQ(feed(kEntryRpm, {false, false}), EstimatorStatus::frozen);  // blade not in wood
-  EXPECT_EQ(feed(kEntryRpm, kCutting), EstimatorStatus::frozen);  // previous was not excited
-  EXPECT_EQ(feed(kEntryRpm, {true, true}), EstimatorStatus::frozen);  // saturated
-  EXPECT_EQ(feed(10.0, kCutting), EstimatorStatus::frozen);           // below 40 rpm
+  EXPECT_EQ(feed(kEntryRpm, kCutting), EstimatorStatus::frozen);        // previous was not excited
+  EXPECT_EQ(feed(kEntryRpm, {true, true}), EstimatorStatus::frozen);    // saturated
+  EXPECT_EQ(feed(10.0, kCutting), EstimatorStatus::frozen);             // below 40 rpm
   EXPECT_EQ(estimator.collected_samples(), 0);
   for (int k = 0; k < 8; ++k) {
     feed(kEntryRpm, kCutting);
@@ -247,7 +248,8 @@ TEST(KjEstimator, InvalidConfigurationRefusesEveryUpdate) {
   KjEstimatorConfig<float> bad;
   bad.forgetting_factor = 1.5F;
   KjEstimator<float> estimator(bad);
-  EXPECT_EQ(estimator.config_error(), identification::EstimatorConfigError::invalid_forgetting_factor);
+  EXPECT_EQ(estimator.config_error(),
+            identification::EstimatorConfigError::invalid_forgetting_factor);
   EXPECT_EQ(estimator.update({10.0F, 500.0F}, kCutting), EstimatorStatus::rejected);
   EXPECT_EQ(estimator.health().last_fault, EstimatorFault::invalid_config);
   const auto error_with = [](auto change) {

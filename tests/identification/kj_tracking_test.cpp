@@ -42,7 +42,8 @@ TEST(KjTracking, KnotStepIsTrackedWithinThreeSamples) {
       const double i = plant.advance(feed_rpm);
       estimator.update({static_cast<float>(i), static_cast<float>(feed_rpm)}, kCutting);
     }
-    EXPECT_NEAR(static_cast<double>(estimator.kj_a_per_rpm()) / plant.kj(), 1.0, 0.05) << "feed " << feed_rpm;
+    EXPECT_NEAR(static_cast<double>(estimator.kj_a_per_rpm()) / plant.kj(), 1.0, 0.05)
+        << "feed " << feed_rpm;
   }
 }
 
@@ -112,7 +113,8 @@ TEST(KjTracking, SoakWithLongStretchesWithoutExcitation) {
         estimators[e]->update({static_cast<float>(i), static_cast<float>(n)}, kCutting);
         check(*estimators[e]);
         if (recovered_at[e] < 0 &&
-            std::abs(static_cast<double>(estimators[e]->kj_a_per_rpm()) / plant.kj() - 1.0) < 0.05) {
+            std::abs(static_cast<double>(estimators[e]->kj_a_per_rpm()) / plant.kj() - 1.0) <
+                0.05) {
           recovered_at[e] = static_cast<int>(k);
         }
       }

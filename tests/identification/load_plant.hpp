@@ -12,7 +12,10 @@ class FirstOrderLoadPlant {
  public:
   FirstOrderLoadPlant(double kj_a_per_rpm, double noise_a, unsigned seed,
                       double load_time_constant_s = 0.15)
-      : kj_(kj_a_per_rpm), tau_(load_time_constant_s), noise_(0.0, noise_a), rng_(seed),
+      : kj_(kj_a_per_rpm),
+        tau_(load_time_constant_s),
+        noise_(0.0, noise_a),
+        rng_(seed),
         noisy_(noise_a > 0.0) {}
 
   void set_kj(double kj_a_per_rpm) { kj_ = kj_a_per_rpm; }

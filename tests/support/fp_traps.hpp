@@ -13,9 +13,13 @@ inline constexpr bool kFpTrapsRequested = false;
 
 inline constexpr int kTrappedExceptions = FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW;
 
-inline void arm_fp_traps() { feenableexcept(kTrappedExceptions); }
+inline void arm_fp_traps() {
+  feenableexcept(kTrappedExceptions);
+}
 
-inline bool fp_traps_armed() { return (fegetexcept() & kTrappedExceptions) == kTrappedExceptions; }
+inline bool fp_traps_armed() {
+  return (fegetexcept() & kTrappedExceptions) == kTrappedExceptions;
+}
 
 // Runs f with the traps disarmed, for a reference computation in a test that may
 // legitimately overflow (an unstable candidate in a reference optimiser, say).

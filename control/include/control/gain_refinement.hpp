@@ -94,8 +94,7 @@ constexpr RefinementResult<Scalar> refine_gains(const RefinementProblem<Scalar>&
   constexpr Scalar kDampingUp = Scalar{10};
   constexpr Scalar kMaxDamping = static_cast<Scalar>(1e8);
   RefinementResult<Scalar> result{start, std::numeric_limits<Scalar>::infinity(), 0};
-  if (!start.finite() ||
-      !closed_loop_stable(problem.model, start, problem.max_pole_radius)) {
+  if (!start.finite() || !closed_loop_stable(problem.model, start, problem.max_pole_radius)) {
     return result;
   }
   auto here = step_cost_linearisation(problem.model, start, problem.weight, problem.horizon);
@@ -125,7 +124,8 @@ constexpr RefinementResult<Scalar> refine_gains(const RefinementProblem<Scalar>&
         accepted = true;
       }
     }
-    mu = accepted ? max(mu * kDampingDown, static_cast<Scalar>(1e-9)) : min(mu * kDampingUp, kMaxDamping);
+    mu = accepted ? max(mu * kDampingDown, static_cast<Scalar>(1e-9))
+                  : min(mu * kDampingUp, kMaxDamping);
   }
   return result;
 }

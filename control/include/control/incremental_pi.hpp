@@ -61,10 +61,10 @@ class IncrementalPi {
   // the output stays at 0 and config_error() says why.
   explicit constexpr IncrementalPi(const PiConfig<Scalar>& config)
       : error_(validate(config)),
-        coefficients_(error_ == PiConfigError::none
-                          ? pi_coefficients(config.gain, config.integral_time_s,
-                                            config.sample_period_s)
-                          : PidCoefficients<Scalar>{Scalar{0}, Scalar{0}, Scalar{0}}),
+        coefficients_(
+            error_ == PiConfigError::none
+                ? pi_coefficients(config.gain, config.integral_time_s, config.sample_period_s)
+                : PidCoefficients<Scalar>{Scalar{0}, Scalar{0}, Scalar{0}}),
         law_(error_ == PiConfigError::none
                  ? config.limits
                  : OutputLimits<Scalar>{Scalar{0}, Scalar{0}, Scalar{1}}) {}

@@ -28,9 +28,9 @@ struct OutputLimits {
 
 enum class PidStepStatus : std::uint8_t {
   ok,
-  rate_limited,   // |du| was cut to max_step
-  output_limited, // u sits on minimum or maximum
-  held,           // error or coefficients not finite or absurd: output held, history untouched
+  rate_limited,    // |du| was cut to max_step
+  output_limited,  // u sits on minimum or maximum
+  held,            // error or coefficients not finite or absurd: output held, history untouched
 };
 
 template <Real Scalar>

@@ -24,7 +24,7 @@ struct FloatBits;
 template <>
 struct FloatBits<float> {
   using Uint = std::uint32_t;
-  static constexpr int kMantissaBits = 23;
+  static constexpr unsigned kMantissaBits = 23U;
   static constexpr int kExponentBias = 127;
   static constexpr Uint kExponentMask = 0x7F800000U;
   static constexpr int kExpTerms = 8;  // |r| <= ln2/2: r^9/9! < 2e-10
@@ -37,7 +37,7 @@ struct FloatBits<float> {
 template <>
 struct FloatBits<double> {
   using Uint = std::uint64_t;
-  static constexpr int kMantissaBits = 52;
+  static constexpr unsigned kMantissaBits = 52U;
   static constexpr int kExponentBias = 1023;
   static constexpr Uint kExponentMask = 0x7FF0000000000000ULL;
   static constexpr int kExpTerms = 14;  // r^15/15! < 2e-21
@@ -51,7 +51,8 @@ struct FloatBits<double> {
 template <Real Scalar>
 constexpr Scalar power_of_two(int exponent) {
   using Bits = FloatBits<Scalar>;
-  const auto biased = static_cast<typename Bits::Uint>(exponent + Bits::kExponentBias);
+  const int biased_exponent = exponent + Bits::kExponentBias;
+  const auto biased = static_cast<typename Bits::Uint>(biased_exponent);
   return std::bit_cast<Scalar>(static_cast<typename Bits::Uint>(biased << Bits::kMantissaBits));
 }
 
@@ -105,8 +106,8 @@ constexpr Scalar log(Scalar x) {
     exponent -= Limits::digits;
   }
   const auto bits = std::bit_cast<typename Bits::Uint>(x);
-  exponent += static_cast<int>((bits & Bits::kExponentMask) >> Bits::kMantissaBits) -
-              Bits::kExponentBias;
+  exponent +=
+      static_cast<int>((bits & Bits::kExponentMask) >> Bits::kMantissaBits) - Bits::kExponentBias;
   // Mantissa m in [1, 2), then folded into [sqrt(1/2), sqrt(2)).
   Scalar mantissa = std::bit_cast<Scalar>(static_cast<typename Bits::Uint>(
       (bits & ~Bits::kExponentMask) |
@@ -143,8 +144,7 @@ constexpr Scalar exp(Scalar x) {
   constexpr Scalar kLn2High = Bits::kLn2High;
   constexpr Scalar kLn2Low = Bits::kLn2Low;
   // A few ulp below ln(max) so that the final scaling can never overflow.
-  constexpr Scalar kMaxArgument =
-      log(Limits::max()) * (Scalar{1} - Scalar{4} * Limits::epsilon());
+  constexpr Scalar kMaxArgument = log(Limits::max()) * (Scalar{1} - Scalar{4} * Limits::epsilon());
   constexpr Scalar kMinArgument =
       static_cast<Scalar>(Limits::min_exponent - Limits::digits - 1) * kLn2;
   if (x > kMaxArgument) {
@@ -187,7 +187,8 @@ constexpr Scalar exprel(Scalar z) {
 // enough that no ratio or product of them can overflow or underflow in float.
 template <Real Scalar>
 constexpr bool in_time_range(Scalar seconds) {
-  return is_finite(seconds) && seconds >= static_cast<Scalar>(1e-4) && seconds <= static_cast<Scalar>(1e3);
+  return is_finite(seconds) && seconds >= static_cast<Scalar>(1e-4) &&
+         seconds <= static_cast<Scalar>(1e3);
 }
 
 }  // namespace control

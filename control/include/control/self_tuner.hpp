@@ -23,13 +23,15 @@ struct SelfTunerConfig {
   Scalar sample_period_s = static_cast<Scalar>(0.04);             // T, the load-current loop period
   Scalar speed_loop_time_constant_s = static_cast<Scalar>(0.05);  // T_N of the closed speed loop
   Scalar load_time_constant_s = static_cast<Scalar>(0.15);        // T_j, saw wheel inertia
-  Scalar speed_loop_gain = Scalar{1};  // K_N: rpm of speed per rpm of speed reference
+  Scalar speed_loop_gain = Scalar{1};   // K_N: rpm of speed per rpm of speed reference
   Scalar control_weight = Scalar{0.5};  // r: weight of du^2 against e^2, both per-unit
-  Scalar current_base_a = static_cast<Scalar>(35.9);  // 1 pu of load current: saw motor rated current
+  Scalar current_base_a =
+      static_cast<Scalar>(35.9);         // 1 pu of load current: saw motor rated current
   Scalar speed_base_rpm = Scalar{1500};  // 1 pu of speed reference: DC motor rated speed
   int horizon_samples = 40;              // N: J sums k = 0..N (1.6 s at 40 ms)
-  Scalar max_pole_radius = static_cast<Scalar>(0.98);  // every returned P keeps the poles inside this
-  int refine_iterations = 3;              // Levenberg-Marquardt steps per tune()
+  Scalar max_pole_radius =
+      static_cast<Scalar>(0.98);  // every returned P keeps the poles inside this
+  int refine_iterations = 3;      // Levenberg-Marquardt steps per tune()
 };
 
 enum class TunerError : std::uint8_t {
@@ -145,7 +147,9 @@ TunerError SelfTuner<Scalar>::validate(const SelfTunerConfig<Scalar>& c) {
       c.control_weight > static_cast<Scalar>(1e6)) {
     return TunerError::invalid_weight;
   }
-  const auto base_ok = [](Scalar v) { return is_finite(v) && v >= static_cast<Scalar>(1e-3) && v <= static_cast<Scalar>(1e6); };
+  const auto base_ok = [](Scalar v) {
+    return is_finite(v) && v >= static_cast<Scalar>(1e-3) && v <= static_cast<Scalar>(1e6);
+  };
   if (!base_ok(c.current_base_a) || !base_ok(c.speed_base_rpm)) {
     return TunerError::invalid_base;
   }
@@ -188,9 +192,8 @@ TunerError SelfTuner<Scalar>::configure(const SelfTunerConfig<Scalar>& config) {
                                             config.max_pole_radius};
     return refine_gains(problem, from, iterations);
   };
-  constexpr int kAnchor =
-      static_cast<int>(-kLog10WeightMin * static_cast<Scalar>(kTableSize - 1) /
-                       (kLog10WeightMax - kLog10WeightMin));
+  constexpr int kAnchor = static_cast<int>(-kLog10WeightMin * static_cast<Scalar>(kTableSize - 1) /
+                                           (kLog10WeightMax - kLog10WeightMin));
   static_assert(kAnchor > 0 && kAnchor < kTableSize - 1, "w = 1 must lie inside the table");
   const auto anchor = solve_at(kAnchor, start, kAnchorIterations);
   if (!is_finite(anchor.cost)) {
@@ -244,10 +247,9 @@ TuneResult<Scalar> SelfTuner<Scalar>::tune(Scalar kj_a_per_rpm) {
   }
   const Scalar weight = config_.control_weight / (loop_gain_pu * loop_gain_pu);
   // Position in the table, linear in log w. w = 0 (r = 0) sits at the low end.
-  const Scalar position =
-      weight > Scalar{0}
-          ? (log(weight) - detail::log_weight_min<Scalar>()) / detail::log_weight_step<Scalar>()
-          : Scalar{-1};
+  const Scalar position = weight > Scalar{0} ? (log(weight) - detail::log_weight_min<Scalar>()) /
+                                                   detail::log_weight_step<Scalar>()
+                                             : Scalar{-1};
   const auto last_index = static_cast<Scalar>(kTableSize - 1);
   const bool extrapolated = position < Scalar{0} || position > last_index;
   const Scalar clamped = clamp(position, Scalar{0}, last_index);

@@ -27,7 +27,7 @@ namespace control {
 template <Real Scalar>
 struct SpeedLoopPlant {
   Scalar acceleration_rpm_per_s_per_unit;  // K_m
-  Scalar small_time_constant_s;           // T_sigma
+  Scalar small_time_constant_s;            // T_sigma
 };
 
 template <Real Scalar>
@@ -41,8 +41,8 @@ template <Real Scalar>
 constexpr SpeedPiDesign<Scalar> design_symmetric_optimum(const SpeedLoopPlant<Scalar>& plant,
                                                          Scalar span_h) {
   const auto positive = [](Scalar v) { return is_finite(v) && v > Scalar{0}; };
-  if (!positive(plant.acceleration_rpm_per_s_per_unit) ||
-      !positive(plant.small_time_constant_s) || !is_finite(span_h) || !(span_h > Scalar{1})) {
+  if (!positive(plant.acceleration_rpm_per_s_per_unit) || !positive(plant.small_time_constant_s) ||
+      !is_finite(span_h) || !(span_h > Scalar{1})) {
     return {Scalar{0}, Scalar{0}, false};
   }
   const Scalar t_sigma = plant.small_time_constant_s;

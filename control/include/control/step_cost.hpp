@@ -50,8 +50,7 @@ constexpr StepCostLinearisation<Scalar> simulate_step(const TuningModel<Scalar>&
   Scalar s_input[3][2] = {};
   Scalar s_error[3][2] = {};
   for (int k = 0; k <= horizon; ++k) {
-    const Scalar i_k =
-        -m.a1 * current[0] - m.a2 * current[1] + m.b0 * input[0] + m.b1 * input[1];
+    const Scalar i_k = -m.a1 * current[0] - m.a2 * current[1] + m.b0 * input[0] + m.b1 * input[1];
     if (!(abs(i_k) < kDivergedResponse<Scalar>)) {
       out.cost = std::numeric_limits<Scalar>::infinity();
       out.diverged = true;
@@ -65,11 +64,11 @@ constexpr StepCostLinearisation<Scalar> simulate_step(const TuningModel<Scalar>&
       Scalar de[3];
       Scalar ddv[3];
       for (int j = 0; j < 3; ++j) {
-        const Scalar di = -m.a1 * s_current[j][0] - m.a2 * s_current[j][1] +
-                          m.b0 * s_input[j][0] + m.b1 * s_input[j][1];
+        const Scalar di = -m.a1 * s_current[j][0] - m.a2 * s_current[j][1] + m.b0 * s_input[j][0] +
+                          m.b1 * s_input[j][1];
         de[j] = -di;
-        ddv[j] = e_history[j] + gains[0] * de[j] + gains[1] * s_error[j][0] +
-                 gains[2] * s_error[j][1];
+        ddv[j] =
+            e_history[j] + gains[0] * de[j] + gains[1] * s_error[j][0] + gains[2] * s_error[j][1];
         s_current[j][1] = s_current[j][0];
         s_current[j][0] = di;
         s_error[j][1] = s_error[j][0];

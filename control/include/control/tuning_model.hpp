@@ -29,7 +29,6 @@ enum class ModelError : std::uint8_t {
   time_constant_out_of_range,
 };
 
-
 template <Real Scalar>
 struct TuningModelResult {
   TuningModel<Scalar> model;

@@ -26,19 +26,19 @@ struct KjEstimatorConfig {
   Scalar sample_period_s = static_cast<Scalar>(0.04);       // T
   Scalar load_time_constant_s = static_cast<Scalar>(0.15);  // T_j
   ModelForm form = ModelForm::zero_order_hold;
-  int initial_samples = 8;                 // N rows of the one-shot start
+  int initial_samples = 8;                              // N rows of the one-shot start
   Scalar forgetting_factor = static_cast<Scalar>(0.6);  // rho: each step weighs old rows by rho
   // Bounds on P, the K_j covariance per unit noise variance [(A/rpm)^2 / A^2 = 1/rpm^2].
   // With rho = 0.6 and steady excitation P settles at (1 - rho^2) / phi^2: 2.5e-5 at
   // 40 m/min, 7e-3 at min_speed_rpm. P_max allows a dead-beat recovery.
   Scalar covariance_min = static_cast<Scalar>(1e-12);
   Scalar covariance_max = static_cast<Scalar>(1e-2);
-  Scalar kj_min_a_per_rpm = static_cast<Scalar>(0.002);     // a 15 cm soft log is about 0.009
-  Scalar kj_max_a_per_rpm = Scalar{0.5};       // a 60 cm log in a hard knot is about 0.2
+  Scalar kj_min_a_per_rpm = static_cast<Scalar>(0.002);  // a 15 cm soft log is about 0.009
+  Scalar kj_max_a_per_rpm = Scalar{0.5};                 // a 60 cm log in a hard knot is about 0.2
   Scalar kj_initial_a_per_rpm = static_cast<Scalar>(0.0359);  // before the start: 30 cm, hardness 1
-  Scalar min_speed_rpm = Scalar{40};           // entry at 8 m/min is 136 rpm
-  Scalar max_abs_current_a = Scalar{100};      // |I_A| above this is not a measurement
-  Scalar max_abs_speed_rpm = Scalar{2000};     // nor |n| above this (rated 1500 rpm)
+  Scalar min_speed_rpm = Scalar{40};                          // entry at 8 m/min is 136 rpm
+  Scalar max_abs_current_a = Scalar{100};   // |I_A| above this is not a measurement
+  Scalar max_abs_speed_rpm = Scalar{2000};  // nor |n| above this (rated 1500 rpm)
 };
 
 enum class EstimatorConfigError : std::uint8_t {

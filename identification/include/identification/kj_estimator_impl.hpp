@@ -20,7 +20,8 @@ KjEstimator<Scalar>::KjEstimator(const KjEstimatorConfig<Scalar>& config)
 template <Real Scalar>
 EstimatorConfigError KjEstimator<Scalar>::validate(const KjEstimatorConfig<Scalar>& c) {
   const auto positive = [](Scalar v) { return control::is_finite(v) && v > Scalar{0}; };
-  if (!control::in_time_range(c.sample_period_s) || !control::in_time_range(c.load_time_constant_s)) {
+  if (!control::in_time_range(c.sample_period_s) ||
+      !control::in_time_range(c.load_time_constant_s)) {
     return EstimatorConfigError::invalid_timing;
   }
   if (c.initial_samples < 1 || c.initial_samples > kMaxInitialSamples) {
@@ -132,8 +133,7 @@ EstimatorStatus KjEstimator<Scalar>::accumulate_batch(Scalar regressor, Scalar o
   batch_phi_phi_ = Scalar{0};
   const Scalar kj = correlation / information;
   const Scalar covariance = Scalar{1} / information;
-  const Scalar bounded =
-      control::clamp(covariance, config_.covariance_min, config_.covariance_max);
+  const Scalar bounded = control::clamp(covariance, config_.covariance_min, config_.covariance_max);
   const EstimatorStatus status = commit_estimate(kj, bounded, Scalar{0}, bounded != covariance);
   if (status != EstimatorStatus::rejected) {
     health_.phase = EstimatorPhase::tracking;

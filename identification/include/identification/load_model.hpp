@@ -31,9 +31,9 @@ enum class ModelForm : std::uint8_t {
 
 template <Real Scalar>
 struct LoadModel {
-  Scalar pole;                   // a = exp(-T / T_j)
-  Scalar regressor_per_rpm;      // phi(k) = regressor_per_rpm * n(k - lag)
-  bool uses_previous_speed;      // lag 1 (zero-order hold) or lag 0 (paper literal)
+  Scalar pole;               // a = exp(-T / T_j)
+  Scalar regressor_per_rpm;  // phi(k) = regressor_per_rpm * n(k - lag)
+  bool uses_previous_speed;  // lag 1 (zero-order hold) or lag 0 (paper literal)
 };
 
 template <Real Scalar>
