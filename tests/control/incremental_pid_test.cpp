@@ -84,7 +84,7 @@ TEST(IncrementalPid, InvalidLimitsPinTheOutputAtZero) {
 // The continuous plant K_N K_j / ((T_N s + 1)(T_j s + 1)) from speed reference [rpm] to
 // load current [A], integrated at 1 ms with the reference held over each 40 ms step.
 struct LoadPlant {
-  double kj_a_per_rpm;
+  double kj_a_per_rpm = 0.0;
   double speed_loop_time_constant_s = 0.05;
   double load_time_constant_s = 0.15;
   double speed_rpm = 0.0;
@@ -92,7 +92,8 @@ struct LoadPlant {
 
   void advance(double reference_rpm, double duration_s) {
     constexpr double kDt = 1e-3;
-    for (double t = 0.0; t < duration_s - 1e-12; t += kDt) {
+    const auto steps = std::lround(duration_s / kDt);
+    for (long i = 0; i < steps; ++i) {
       speed_rpm += kDt * (reference_rpm - speed_rpm) / speed_loop_time_constant_s;
       current_a += kDt * (kj_a_per_rpm * speed_rpm - current_a) / load_time_constant_s;
     }
@@ -124,7 +125,7 @@ LoopRun run_closed_loop(double kj, double max_feed_rpm, int steps) {
     if (k == 0) {
       run.first_step_change_rpm = static_cast<double>(u) - kEntryRpm;
     }
-    plant.advance(u, 0.04);
+    plant.advance(static_cast<double>(u), 0.04);
     run.peak_a = std::max(run.peak_a, plant.current_a);
     run.max_speed_rpm = std::max(run.max_speed_rpm, static_cast<double>(u));
   }
@@ -172,7 +173,8 @@ TEST(IncrementalPidClosedLoop, RecoversFromSaturationWithoutWindup) {
   pid.switch_in(136.0F, static_cast<float>(17.9 - plant.current_a));
   auto coefficients = tuner.tune(static_cast<float>(plant.kj_a_per_rpm)).coefficients;
   for (int k = 0; k < 500; ++k) {
-    plant.advance(pid.step(static_cast<float>(17.9 - plant.current_a), coefficients), 0.04);
+    const float u = pid.step(static_cast<float>(17.9 - plant.current_a), coefficients);
+    plant.advance(static_cast<double>(u), 0.04);
   }
   ASSERT_EQ(pid.output(), 400.0F);
   plant.kj_a_per_rpm *= 3.0;  // now 400 rpm gives 31.6 A: far too much
@@ -184,7 +186,7 @@ TEST(IncrementalPidClosedLoop, RecoversFromSaturationWithoutWindup) {
     if (steps_to_leave < 0 && u < 400.0F) {
       steps_to_leave = k;
     }
-    plant.advance(u, 0.04);
+    plant.advance(static_cast<double>(u), 0.04);
     peak = std::max(peak, plant.current_a);
   }
   EXPECT_GE(steps_to_leave, 0);

@@ -40,7 +40,8 @@ double phase_margin_deg(double kn, double tau, double km, double t_sigma) {
 // Resonance peak max |L / (1 + L)| of the closed loop.
 double resonance_peak(double kn, double tau, double km, double t_sigma) {
   double peak = 0.0;
-  for (double w = 1e-2; w < 1e4; w *= 1.0005) {
+  for (int i = 0; i < 40000; ++i) {  // w from 1e-2 to 5e6 rad/s
+    const double w = 1e-2 * std::pow(1.0005, i);
     const auto l = open_loop(kn, tau, km, t_sigma, w);
     peak = std::max(peak, std::abs(l / (1.0 + l)));
   }
@@ -77,7 +78,8 @@ TEST(SpeedLoopDesign, PaperGainsHaveAlmostNoPhaseMarginWhateverThePlantGain) {
   // kn = 10.7, tau_n = 0.014 s against the current-loop lag alone (no sampling delay,
   // the most favourable case): the margin never exceeds 1.5 deg.
   double best = -180.0;
-  for (double km = 1e-3; km < 1e5; km *= 1.5) {
+  for (int i = 0; i < 46; ++i) {  // K_m from 1e-3 to 1e5
+    const double km = 1e-3 * std::pow(1.5, i);
     best = std::max(best, phase_margin_deg(10.7, 0.014, km, kCurrentLoopLagS));
   }
   EXPECT_LT(best, 1.5);
@@ -92,7 +94,8 @@ struct SpeedPlant {
 
   void advance(double reference_a, double duration_s) {
     constexpr double kDt = 5e-5;
-    for (double t = 0.0; t < duration_s - 1e-12; t += kDt) {
+    const auto steps = std::lround(duration_s / kDt);
+    for (long i = 0; i < steps; ++i) {
       current_a += kDt * (reference_a - current_a) / kCurrentLoopLagS;
       speed_rpm += kDt * kAccelerationRpmPerSPerUnit * (current_a - load_a);
     }
@@ -118,7 +121,7 @@ StepRun speed_step(double kn, double tau, double step_rpm, double limit_a, doubl
   double late_min = 1e300;
   double late_max = -1e300;
   for (int k = 0; k < steps; ++k) {
-    const double u = pi.step(static_cast<float>(step_rpm - plant.speed_rpm));
+    const auto u = static_cast<double>(pi.step(static_cast<float>(step_rpm - plant.speed_rpm)));
     plant.advance(u, kSpeedPeriodS);
     run.overshoot = std::max(run.overshoot, (plant.speed_rpm - step_rpm) / step_rpm);
     if (k >= steps - static_cast<int>(0.5 / kSpeedPeriodS)) {

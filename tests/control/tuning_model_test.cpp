@@ -57,12 +57,15 @@ TEST_P(TuningModelAgainstMatrixExponential, MatchesInFloat) {
   const auto result = control::discretise_tuning_model(
       static_cast<float>(kPeriodS), static_cast<float>(tn), static_cast<float>(kLoadTimeConstantS));
   ASSERT_EQ(result.error, control::ModelError::none);
-  const Reference want = matrix_exponential_reference(
-      static_cast<float>(kPeriodS), static_cast<float>(tn), static_cast<float>(kLoadTimeConstantS));
-  expect_relative(result.model.a1, want.a1, 2e-6, "a1", tn);
-  expect_relative(result.model.a2, want.a2, 2e-6, "a2", tn);
-  expect_relative(result.model.b0, want.b0, 2e-5, "b0", tn);
-  expect_relative(result.model.b1, want.b1, 2e-5, "b1", tn);
+  // The reference sees the same float-rounded inputs, evaluated in double.
+  const auto rounded = [](double v) { return static_cast<double>(static_cast<float>(v)); };
+  const Reference want =
+      matrix_exponential_reference(rounded(kPeriodS), rounded(tn), rounded(kLoadTimeConstantS));
+  const auto& m = result.model;
+  expect_relative(static_cast<double>(m.a1), want.a1, 2e-6, "a1", tn);
+  expect_relative(static_cast<double>(m.a2), want.a2, 2e-6, "a2", tn);
+  expect_relative(static_cast<double>(m.b0), want.b0, 2e-5, "b0", tn);
+  expect_relative(static_cast<double>(m.b1), want.b1, 2e-5, "b1", tn);
 }
 
 // 20, 50 and 80 ms as in the digest, a fast and a slow one, and T_N equal to T_j and

@@ -48,7 +48,8 @@ double worst_relative_error(double rho, unsigned seed, std::size_t length) {
     }
     const double phi = regressor(rng);
     // Rounded to Scalar so both sides see exactly the same data.
-    rows.push_back({static_cast<Scalar>(phi), static_cast<Scalar>(theta * phi + noise(rng))});
+    const auto rounded = [](double v) { return static_cast<double>(static_cast<Scalar>(v)); };
+    rows.push_back({rounded(phi), rounded(theta * phi + noise(rng))});
   }
   const double theta0 = 0.3;
   const double p0 = 10.0;
