@@ -3,3 +3,7 @@ add_executable(loop_benchmarks loop_benchmarks.cpp)
 saw_set_warnings(loop_benchmarks)
 target_link_libraries(loop_benchmarks PRIVATE control identification benchmark::benchmark
                                               benchmark::benchmark_main)
+
+add_executable(tick_workload tick_workload.cpp)
+saw_set_warnings(tick_workload)
+target_link_libraries(tick_workload PRIVATE control identification)

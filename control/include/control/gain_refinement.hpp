@@ -114,9 +114,16 @@ constexpr RefinementResult<Scalar> refine_gains(const RefinementProblem<Scalar>&
                                             result.normalised.p2 + step[2]};
     bool accepted = false;
     if (closed_loop_stable(problem.model, candidate, problem.max_pole_radius)) {
+      // After the last step no further linearisation is needed: J alone decides.
+      const bool last = iteration + 1 == iterations;
       const auto there =
-          step_cost_linearisation(problem.model, candidate, problem.weight, problem.horizon);
-      if (!there.diverged && there.cost < result.cost) {
+          last ? StepCostLinearisation<Scalar>{step_cost(problem.model, candidate, problem.weight,
+                                                         problem.horizon),
+                                               {},
+                                               {},
+                                               false}
+               : step_cost_linearisation(problem.model, candidate, problem.weight, problem.horizon);
+      if (is_finite(there.cost) && there.cost < result.cost) {
         result.normalised = candidate;
         result.cost = there.cost;
         ++result.accepted_steps;

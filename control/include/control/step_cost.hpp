@@ -40,15 +40,22 @@ constexpr StepCostLinearisation<Scalar> simulate_step(const TuningModel<Scalar>&
                                                       const PidCoefficients<Scalar>& g,
                                                       Scalar weight, int horizon) {
   StepCostLinearisation<Scalar> out{};
-  const Scalar gains[3] = {g.p0, g.p1, g.p2};
   // Histories: index 0 is k-1, index 1 is k-2.
   Scalar current[2] = {};
   Scalar input[2] = {};
   Scalar error[2] = {};
-  // Sensitivities d/dg_j of the current, the input v and the error.
-  Scalar s_current[3][2] = {};
-  Scalar s_input[3][2] = {};
-  Scalar s_error[3][2] = {};
+  // The loop is time-invariant and starts from rest, and g_j acts on e(k - j), so the
+  // sensitivity to g_j is the sensitivity to g_0 delayed by j samples: one recursion
+  // gives all three. de[i] = de(k-i)/dg_0, ddv[i] = d dv(k-i)/dg_0; s_* are d/dg_0 of
+  // the current and the input v at k-1 and k-2.
+  Scalar s_current[2] = {};
+  Scalar s_input[2] = {};
+  Scalar de[3] = {};
+  Scalar ddv[3] = {};
+  // Accumulated in locals, not in `out`, so they can live in registers.
+  Scalar cost = Scalar{0};
+  Scalar gradient[3] = {};
+  Scalar normal[3][3] = {};
   for (int k = 0; k <= horizon; ++k) {
     const Scalar i_k = -m.a1 * current[0] - m.a2 * current[1] + m.b0 * input[0] + m.b1 * input[1];
     if (!(abs(i_k) < kDivergedResponse<Scalar>)) {
@@ -57,29 +64,25 @@ constexpr StepCostLinearisation<Scalar> simulate_step(const TuningModel<Scalar>&
       return out;
     }
     const Scalar e_k = Scalar{1} - i_k;
-    const Scalar dv_k = gains[0] * e_k + gains[1] * error[0] + gains[2] * error[1];
-    out.cost += e_k * e_k + weight * dv_k * dv_k;
+    const Scalar dv_k = g.p0 * e_k + g.p1 * error[0] + g.p2 * error[1];
+    cost += e_k * e_k + weight * dv_k * dv_k;
     if constexpr (kWithSensitivities) {
-      const Scalar e_history[3] = {e_k, error[0], error[1]};
-      Scalar de[3];
-      Scalar ddv[3];
-      for (int j = 0; j < 3; ++j) {
-        const Scalar di = -m.a1 * s_current[j][0] - m.a2 * s_current[j][1] + m.b0 * s_input[j][0] +
-                          m.b1 * s_input[j][1];
-        de[j] = -di;
-        ddv[j] =
-            e_history[j] + gains[0] * de[j] + gains[1] * s_error[j][0] + gains[2] * s_error[j][1];
-        s_current[j][1] = s_current[j][0];
-        s_current[j][0] = di;
-        s_error[j][1] = s_error[j][0];
-        s_error[j][0] = de[j];
-        s_input[j][1] = s_input[j][0];
-        s_input[j][0] += ddv[j];
-      }
+      const Scalar di =
+          -m.a1 * s_current[0] - m.a2 * s_current[1] + m.b0 * s_input[0] + m.b1 * s_input[1];
+      de[2] = de[1];
+      de[1] = de[0];
+      de[0] = -di;
+      ddv[2] = ddv[1];
+      ddv[1] = ddv[0];
+      ddv[0] = e_k + g.p0 * de[0] + g.p1 * de[1] + g.p2 * de[2];
+      s_current[1] = s_current[0];
+      s_current[0] = di;
+      s_input[1] = s_input[0];
+      s_input[0] += ddv[0];
       for (int a = 0; a < 3; ++a) {
-        out.gradient[a] += e_k * de[a] + weight * dv_k * ddv[a];
-        for (int b = 0; b < 3; ++b) {
-          out.normal[a][b] += de[a] * de[b] + weight * ddv[a] * ddv[b];
+        gradient[a] += e_k * de[a] + weight * dv_k * ddv[a];
+        for (int b = a; b < 3; ++b) {  // upper triangle; mirrored at the end
+          normal[a][b] += de[a] * de[b] + weight * ddv[a] * ddv[b];
         }
       }
     }
@@ -89,6 +92,15 @@ constexpr StepCostLinearisation<Scalar> simulate_step(const TuningModel<Scalar>&
     error[0] = e_k;
     input[1] = input[0];
     input[0] += dv_k;
+  }
+  out.cost = cost;
+  if constexpr (kWithSensitivities) {
+    for (int a = 0; a < 3; ++a) {
+      out.gradient[a] = gradient[a];
+      for (int b = 0; b < 3; ++b) {
+        out.normal[a][b] = b >= a ? normal[a][b] : normal[b][a];
+      }
+    }
   }
   return out;
 }
