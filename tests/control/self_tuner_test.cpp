@@ -156,6 +156,21 @@ TEST(SelfTuner, UnconfiguredHoldsTheFeed) {
   EXPECT_EQ(result.coefficients.p2, 0.0F);
 }
 
+TEST(SelfTuner, AFailedReconfigurationKeepsThePreviousOne) {
+  control::SelfTuner<float> tuner;
+  ASSERT_EQ(tuner.configure({}), control::TunerError::none);
+  const auto before = tuner.tune(0.03F);
+  control::SelfTunerConfig<float> bad;
+  bad.horizon_samples = 0;
+  EXPECT_EQ(tuner.configure(bad), control::TunerError::invalid_horizon);
+  EXPECT_TRUE(tuner.configured());
+  EXPECT_EQ(tuner.config().horizon_samples, 40);
+  const auto after = tuner.tune(0.03F);
+  EXPECT_EQ(after.status, control::TuneStatus::ok);
+  EXPECT_EQ(after.coefficients.p0, before.coefficients.p0);
+  EXPECT_EQ(after.coefficients.p2, before.coefficients.p2);
+}
+
 TEST(SelfTuner, RejectsInvalidConfigurations) {
   using control::TunerError;
   const auto error_with = [](auto change) {

@@ -265,6 +265,8 @@ TEST(KjEstimator, InvalidConfigurationRefusesEveryUpdate) {
             E::invalid_covariance_bounds);
   EXPECT_EQ(error_with([](C& c) { c.covariance_max = 1e9F; }), E::invalid_covariance_bounds);
   EXPECT_EQ(error_with([](C& c) { c.kj_initial_a_per_rpm = 1.0F; }), E::invalid_kj_range);
+  EXPECT_EQ(error_with([](C& c) { c.kj_max_a_per_rpm = 1e30F; }), E::invalid_kj_range);
+  EXPECT_EQ(error_with([](C& c) { c.forgetting_factor = 1e-20F; }), E::invalid_forgetting_factor);
   EXPECT_EQ(error_with([](C& c) { c.min_speed_rpm = -1.0F; }), E::invalid_thresholds);
   EXPECT_EQ(error_with([](C&) {}), E::none);
 }

@@ -83,7 +83,8 @@ class SelfTuner {
   SelfTuner() = default;
 
   // Validates the configuration and builds the table. Runs at start-up or on a
-  // parameter change, never in the 40 ms tick. On error the tuner is unconfigured.
+  // parameter change, never in the 40 ms tick. On error nothing changes: the previous
+  // configuration stays in force, or the tuner stays unconfigured if it had none.
   TunerError configure(const SelfTunerConfig<Scalar>& config);
 
   TuneResult<Scalar> tune(Scalar kj_a_per_rpm);
@@ -93,7 +94,8 @@ class SelfTuner {
   const TuningModel<Scalar>& model() const { return model_; }
   PidCoefficients<Scalar> table_entry(int index) const { return table_[index]; }
   Scalar table_weight(int index) const;
-  // Coefficients of the last successful tune(), zero before the first.
+  // Coefficients of the last successful tune(), zero before the first; they survive a
+  // reconfiguration.
   const PidCoefficients<Scalar>& last_stable() const { return last_stable_; }
   std::uint32_t fallback_count() const { return fallback_count_; }
 
@@ -167,8 +169,6 @@ TunerError SelfTuner<Scalar>::validate(const SelfTunerConfig<Scalar>& c) {
 
 template <Real Scalar>
 TunerError SelfTuner<Scalar>::configure(const SelfTunerConfig<Scalar>& config) {
-  configured_ = false;
-  last_stable_ = {Scalar{0}, Scalar{0}, Scalar{0}};
   if (const TunerError error = validate(config); error != TunerError::none) {
     return error;
   }
@@ -186,37 +186,35 @@ TunerError SelfTuner<Scalar>::configure(const SelfTunerConfig<Scalar>& config) {
   if (!closed_loop_stable(m, start, config.max_pole_radius)) {
     return TunerError::invalid_pole_radius;
   }
-  // Anchor at w = 1, then continuation outwards: each entry starts from its neighbour.
+  // Built aside and committed only when complete: a failed reconfiguration leaves the
+  // previous table, model and configuration in force.
+  PidCoefficients<Scalar> table[kTableSize] = {};
   const auto solve_at = [&](int index, const PidCoefficients<Scalar>& from, int iterations) {
     const RefinementProblem<Scalar> problem{m, table_weight(index), config.horizon_samples,
                                             config.max_pole_radius};
-    return refine_gains(problem, from, iterations);
+    const auto solved = refine_gains(problem, from, iterations);
+    table[index] = solved.normalised;
+    return is_finite(solved.cost);
   };
+  // Anchor at w = 1, then continuation outwards: each entry starts from its neighbour.
   constexpr int kAnchor = static_cast<int>(-kLog10WeightMin * static_cast<Scalar>(kTableSize - 1) /
                                            (kLog10WeightMax - kLog10WeightMin));
   static_assert(kAnchor > 0 && kAnchor < kTableSize - 1, "w = 1 must lie inside the table");
-  const auto anchor = solve_at(kAnchor, start, kAnchorIterations);
-  if (!is_finite(anchor.cost)) {
+  bool built = solve_at(kAnchor, start, kAnchorIterations);
+  for (int i = kAnchor + 1; built && i < kTableSize; ++i) {
+    built = solve_at(i, table[i - 1], kContinuationIterations);
+  }
+  for (int i = kAnchor - 1; built && i >= 0; --i) {
+    built = solve_at(i, table[i + 1], kContinuationIterations);
+  }
+  if (!built) {
     return TunerError::table_build_failed;
   }
-  table_[kAnchor] = anchor.normalised;
-  for (int i = kAnchor + 1; i < kTableSize; ++i) {
-    const auto entry = solve_at(i, table_[i - 1], kContinuationIterations);
-    if (!is_finite(entry.cost)) {
-      return TunerError::table_build_failed;
-    }
-    table_[i] = entry.normalised;
-  }
-  for (int i = kAnchor - 1; i >= 0; --i) {
-    const auto entry = solve_at(i, table_[i + 1], kContinuationIterations);
-    if (!is_finite(entry.cost)) {
-      return TunerError::table_build_failed;
-    }
-    table_[i] = entry.normalised;
+  for (int i = 0; i < kTableSize; ++i) {
+    table_[i] = table[i];
   }
   config_ = config;
   model_ = m;
-  fallback_count_ = 0;
   configured_ = true;
   return TunerError::none;
 }

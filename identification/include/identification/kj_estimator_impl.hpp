@@ -27,7 +27,9 @@ EstimatorConfigError KjEstimator<Scalar>::validate(const KjEstimatorConfig<Scala
   if (c.initial_samples < 1 || c.initial_samples > kMaxInitialSamples) {
     return EstimatorConfigError::invalid_initial_samples;
   }
-  if (!positive(c.forgetting_factor) || c.forgetting_factor > Scalar{1}) {
+  // Below 0.1 the memory would be shorter than one sample; the paper's 0.6 is already low.
+  if (!control::is_finite(c.forgetting_factor) || c.forgetting_factor < static_cast<Scalar>(0.1) ||
+      c.forgetting_factor > Scalar{1}) {
     return EstimatorConfigError::invalid_forgetting_factor;
   }
   if (!positive(c.covariance_min) || !positive(c.covariance_max) ||
@@ -35,9 +37,12 @@ EstimatorConfigError KjEstimator<Scalar>::validate(const KjEstimatorConfig<Scala
       c.covariance_max > ForgettingRls<Scalar>::kMaxCovariance) {
     return EstimatorConfigError::invalid_covariance_bounds;
   }
+  // 1e3 A/rpm is far beyond any saw and keeps phi K_j finite in float.
+  constexpr Scalar kMaxKj = static_cast<Scalar>(1e3);
   if (!positive(c.kj_min_a_per_rpm) || !positive(c.kj_max_a_per_rpm) ||
-      !(c.kj_min_a_per_rpm < c.kj_max_a_per_rpm) || !control::is_finite(c.kj_initial_a_per_rpm) ||
-      c.kj_initial_a_per_rpm < c.kj_min_a_per_rpm || c.kj_initial_a_per_rpm > c.kj_max_a_per_rpm) {
+      !(c.kj_min_a_per_rpm < c.kj_max_a_per_rpm) || c.kj_max_a_per_rpm > kMaxKj ||
+      !control::is_finite(c.kj_initial_a_per_rpm) || c.kj_initial_a_per_rpm < c.kj_min_a_per_rpm ||
+      c.kj_initial_a_per_rpm > c.kj_max_a_per_rpm) {
     return EstimatorConfigError::invalid_kj_range;
   }
   // The measurable ranges are what keeps every RLS input inside its safe domain.
