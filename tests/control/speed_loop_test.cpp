@@ -158,6 +158,35 @@ TEST(SpeedPiClosedLoop, SaturatedStepRecoversWithoutWindup) {
   EXPECT_LT(saturated.overshoot, 0.10);  // a wound-up integrator would overshoot far more
 }
 
+// The carriage runs at 500 rpm against a cutting load worth 20 A of armature current,
+// held there by the analog backup. The computer takes over: initialised from the
+// backup's output, the speed must not move; initialised from zero, it would sag.
+double takeover_speed_dip_rpm(bool bumpless) {
+  const auto d = control::design_symmetric_optimum<double>(
+      {kAccelerationRpmPerSPerUnit, kSmallTimeConstantS}, 5.0);
+  control::IncrementalPi<float> pi({static_cast<float>(d.gain),
+                                    static_cast<float>(d.integral_time_s),
+                                    static_cast<float>(kSpeedPeriodS),
+                                    {-100.0F, 100.0F}});
+  SpeedPlant plant;
+  plant.load_a = 20.0;
+  plant.current_a = 20.0;
+  plant.speed_rpm = 500.0;
+  pi.initialise(bumpless ? 20.0F : 0.0F, 0.0F);
+  double dip = 0.0;
+  for (int k = 0; k < 200; ++k) {  // 1 s
+    const auto u = static_cast<double>(pi.step(static_cast<float>(500.0 - plant.speed_rpm)));
+    plant.advance(u, kSpeedPeriodS);
+    dip = std::max(dip, 500.0 - plant.speed_rpm);
+  }
+  return dip;
+}
+
+TEST(SpeedPiClosedLoop, TakeoverFromTheBackupIsBumpless) {
+  EXPECT_LT(takeover_speed_dip_rpm(true), 1e-3);
+  EXPECT_GT(takeover_speed_dip_rpm(false), 1.0);  // the bump the initialisation avoids
+}
+
 TEST(SpeedPi, LeavesTheLimitOnTheFirstSignChangeAndInitialisesBumplessly) {
   const auto d = control::design_symmetric_optimum<double>(
       {kAccelerationRpmPerSPerUnit, kSmallTimeConstantS}, 5.0);
