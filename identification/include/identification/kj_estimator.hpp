@@ -105,7 +105,7 @@ class KjEstimator {
   EstimatorStatus update(const LoadSample<Scalar>& sample, const Excitation& excitation);
 
   // The estimate in use: the initial value until the start completes.
-  Scalar kj_a_per_rpm() const { return kj_; }
+  Scalar kj_a_per_rpm() const { return rls_.estimate(); }
   const EstimatorHealth<Scalar>& health() const { return health_; }
   EstimatorConfigError config_error() const { return config_error_; }
   const KjEstimatorConfig<Scalar>& config() const { return config_; }
@@ -126,7 +126,6 @@ class KjEstimator {
   RlsBounds<Scalar> bounds_{};
   ForgettingRls<Scalar> rls_{};
   EstimatorHealth<Scalar> health_{};
-  Scalar kj_ = Scalar{0};
   LoadSample<Scalar> previous_{};
   bool have_previous_ = false;
   bool previous_excited_ = false;

@@ -57,8 +57,7 @@ EstimatorConfigError KjEstimator<Scalar>::validate(const KjEstimatorConfig<Scala
 
 template <Real Scalar>
 void KjEstimator<Scalar>::reset() {
-  kj_ = config_.kj_initial_a_per_rpm;
-  rls_.initialise(kj_, config_.covariance_max);
+  rls_.initialise(config_.kj_initial_a_per_rpm, config_.covariance_max);
   health_ = {};
   health_.covariance = config_.covariance_max;
   have_previous_ = false;
@@ -167,7 +166,6 @@ EstimatorStatus KjEstimator<Scalar>::commit_estimate(Scalar kj, Scalar covarianc
   }
   const Scalar clamped = control::clamp(kj, config_.kj_min_a_per_rpm, config_.kj_max_a_per_rpm);
   rls_.commit({clamped, covariance, innovation, RlsStepResult::ok});
-  kj_ = clamped;
   health_.innovation_a = innovation;
   health_.covariance = covariance;
   health_.consecutive_rejected = 0;
