@@ -25,8 +25,14 @@ if(SAW_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+add_subdirectory(hal)
 add_subdirectory(control)
 add_subdirectory(identification)
+if(NOT CMAKE_CROSSCOMPILING)
+  # The virtual sawmill and the simulated board exist only on the host.
+  add_subdirectory(tools/plant_sim)
+endif()
+add_subdirectory(board)
 
 if(SAW_BUILD_TESTS)
   enable_testing()

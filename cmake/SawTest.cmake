@@ -9,6 +9,7 @@ function(saw_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   saw_set_warnings(${name})
   target_link_libraries(${name} PRIVATE saw_test_main GTest::gtest ${ARG_LIBS})
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-                       PROPERTIES ENVIRONMENT "SAW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # Tests find the project's own files (scenarios) from here, wherever they run.
+  target_compile_definitions(${name} PRIVATE SAW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()

@@ -12,4 +12,6 @@ saw_add_test(support_test SOURCES support/fp_traps_test.cpp)
 
 add_subdirectory(control)
 add_subdirectory(identification)
+add_subdirectory(plant_sim)
+add_subdirectory(board_sim)
 add_subdirectory(benchmarks)

@@ -1,0 +1,73 @@
+// The simulated controller board: the one source of truth for its clocks, I/O polarity
+// and analog scaling, as the production board file is for the real controller. The
+// virtual sawmill is wired to these same constants.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "hal/analog.hpp"
+#include "hal/digital.hpp"
+#include "hal/time.hpp"
+
+namespace board::sim {
+
+// Loops. The 5 ms timer has the higher priority and preempts the 40 ms one.
+inline constexpr hal::Duration kSpeedLoopPeriod = hal::Duration::milliseconds(5);
+inline constexpr hal::Duration kLoadLoopPeriod = hal::Duration::milliseconds(40);
+static_assert(kLoadLoopPeriod == 8 * kSpeedLoopPeriod, "the 40 ms loop is every 8th 5 ms tick");
+inline constexpr int kSpeedLoopPriority = 0;  // lower number preempts
+inline constexpr int kLoadLoopPriority = 1;
+// The plant advances in steps of this size; timer periods must be whole multiples.
+inline constexpr hal::Duration kPlantStep = hal::Duration::microseconds(100);
+static_assert(kSpeedLoopPeriod % kPlantStep == hal::Duration{}, "5 ms is whole plant steps");
+
+// 12-bit converters.
+inline constexpr hal::Counts kConverterMaxCounts = 4095;
+inline constexpr float kBipolarZeroCounts = 2048.0F;
+
+constexpr hal::AnalogScaling unipolar(float full_scale) {
+  return {0.0F, full_scale / static_cast<float>(kConverterMaxCounts), kConverterMaxCounts};
+}
+// Zero at count 2048; +full scale is one count beyond the top.
+constexpr hal::AnalogScaling bipolar(float full_scale) {
+  const float per_count = full_scale / kBipolarZeroCounts;
+  return {-kBipolarZeroCounts * per_count, per_count, kConverterMaxCounts};
+}
+
+// Saw motor current transducer (RMS output): 0..80 A, 19.5 mA per count.
+inline constexpr hal::AnalogScaling kSawCurrentScaling = unipolar(80.0F);
+// Tachogenerator through its divider: +-2000 rpm, 0.98 rpm per count.
+inline constexpr hal::AnalogScaling kTachometerScaling = bipolar(2000.0F);
+// DC armature current shunt amplifier: +-100 A, 49 mA per count.
+inline constexpr hal::AnalogScaling kArmatureCurrentScaling = bipolar(100.0F);
+// DAC: the current-loop reference (the speed PI's output), +-100 A. At reset it reads
+// 0 counts, -100 A: the select relay, de-energised at reset, keeps it off the drive.
+inline constexpr hal::AnalogScaling kDriveReferenceScaling = bipolar(100.0F);
+
+// Opto-isolated outputs; every pin is low out of reset. The drive outputs are
+// energised to act, so a reset leaves the drive off with the analog backup selected.
+// The alarm lamp is lit when de-energised, so a dead controller shows an alarm.
+inline constexpr hal::Polarity kDriveForwardPolarity = hal::Polarity::active_high;
+inline constexpr hal::Polarity kDriveReversePolarity = hal::Polarity::active_high;
+inline constexpr hal::Polarity kComputerSelectPolarity = hal::Polarity::active_high;
+inline constexpr hal::Polarity kAlarmPolarity = hal::Polarity::active_low;
+inline constexpr hal::Level kOutputResetLevel = hal::Level::low;
+
+// Inputs. Safety contacts are normally closed, so a broken wire reads as tripped.
+inline constexpr hal::Polarity kEmergencyStopPolarity = hal::Polarity::active_low;
+inline constexpr hal::Polarity kDriveReadyPolarity = hal::Polarity::active_high;
+inline constexpr hal::Polarity kAtLoadingPolarity = hal::Polarity::active_high;
+inline constexpr hal::Polarity kAtEntryPolarity = hal::Polarity::active_high;
+inline constexpr hal::Polarity kLogFacePolarity = hal::Polarity::active_high;
+inline constexpr hal::Polarity kTailPolarity = hal::Polarity::active_high;
+inline constexpr hal::Polarity kForwardLimitPolarity = hal::Polarity::active_low;
+inline constexpr hal::Polarity kReverseLimitPolarity = hal::Polarity::active_low;
+
+// Operator link and parameter storage.
+inline constexpr std::uint32_t kOperatorLinkBaud = 19200;
+inline constexpr std::size_t kSerialQueueBytes = 4096;
+inline constexpr std::size_t kParameterSectorBytes = 1024;
+inline constexpr std::size_t kParameterSectors = 2;
+
+}  // namespace board::sim

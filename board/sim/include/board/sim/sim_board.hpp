@@ -1,0 +1,87 @@
+// The simulated board in front of the virtual sawmill: every HAL interface the firmware
+// needs, and the test's handles on time, the plant and the fakes. Advancing the board's
+// clock advances the plant in fixed 0.1 ms steps and fires the timers when due.
+#pragma once
+
+#include "board/sim/board.hpp"
+#include "board/sim/event_log.hpp"
+#include "board/sim/sim_io.hpp"
+#include "board/sim/sim_parameter_store.hpp"
+#include "board/sim/sim_services.hpp"
+#include "plant_sim/sawmill.hpp"
+
+namespace board::sim {
+
+class SimBoard {
+ public:
+  explicit SimBoard(const plant_sim::Scenario& scenario, const plant_sim::PlantConfig& config = {});
+  SimBoard(const SimBoard&) = delete;
+  SimBoard& operator=(const SimBoard&) = delete;
+  SimBoard(SimBoard&&) = delete;
+  SimBoard& operator=(SimBoard&&) = delete;
+  ~SimBoard() = default;
+
+  // What the firmware's composition root takes by reference.
+  hal::AnalogInput& saw_current() { return saw_current_; }
+  hal::AnalogInput& tachometer() { return tachometer_; }
+  hal::AnalogInput& armature_current() { return armature_current_; }
+  hal::AnalogOutput& drive_reference() { return drive_reference_; }
+  hal::DigitalOutput& drive_forward() { return drive_forward_; }
+  hal::DigitalOutput& drive_reverse() { return drive_reverse_; }
+  hal::DigitalOutput& computer_select() { return computer_select_; }
+  hal::DigitalOutput& alarm() { return alarm_; }
+  hal::DigitalInput& emergency_stop() { return emergency_stop_; }
+  hal::DigitalInput& drive_ready() { return drive_ready_; }
+  hal::DigitalInput& at_loading() { return at_loading_; }
+  hal::DigitalInput& at_entry() { return at_entry_; }
+  hal::DigitalInput& log_face_at_blade() { return log_face_; }
+  hal::DigitalInput& tail_at_blade() { return tail_; }
+  hal::DigitalInput& forward_limit() { return forward_limit_; }
+  hal::DigitalInput& reverse_limit() { return reverse_limit_; }
+  hal::Clock& clock() { return clock_; }
+  SimTimer& speed_loop_timer() { return speed_timer_; }
+  SimTimer& load_loop_timer() { return load_timer_; }
+  SimSerialPort& operator_link() { return serial_; }
+  SimWatchdog& watchdog() { return watchdog_; }
+  SimParameterStore& parameter_store() { return store_; }
+
+  // Moves time on by a whole number of plant steps.
+  void advance(hal::Duration duration);
+  // An MCU reset as the plant sees it: every output pin back to its reset level and the
+  // DAC to 0 counts. The plant, and the parameter store, keep their state.
+  void reset_outputs();
+
+  plant_sim::Sawmill& plant() { return plant_; }
+  const OutputEventLog& output_events() const { return events_; }
+  hal::Instant now() const { return clock_.current(); }
+  // The commands the plant sees now, decoded from the pins through the wiring.
+  plant_sim::ComputerCommands plant_commands() const;
+
+ private:
+  plant_sim::Sawmill plant_;
+  SimClock clock_;
+  OutputEventLog events_;
+  SimAnalogInput saw_current_;
+  SimAnalogInput tachometer_;
+  SimAnalogInput armature_current_;
+  SimAnalogOutput drive_reference_;
+  SimDigitalOutput drive_forward_;
+  SimDigitalOutput drive_reverse_;
+  SimDigitalOutput computer_select_;
+  SimDigitalOutput alarm_;
+  SimDigitalInput emergency_stop_;
+  SimDigitalInput drive_ready_;
+  SimDigitalInput at_loading_;
+  SimDigitalInput at_entry_;
+  SimDigitalInput log_face_;
+  SimDigitalInput tail_;
+  SimDigitalInput forward_limit_;
+  SimDigitalInput reverse_limit_;
+  SimTimer speed_timer_;
+  SimTimer load_timer_;
+  SimSerialPort serial_;
+  SimWatchdog watchdog_;
+  SimParameterStore store_;
+};
+
+}  // namespace board::sim

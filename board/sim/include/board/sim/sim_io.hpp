@@ -1,0 +1,106 @@
+// The simulated board's I/O: fakes of the HAL's analog and digital interfaces, wired to
+// the virtual sawmill through the board's scaling and polarities.
+#pragma once
+
+#include <functional>
+
+#include "board/sim/event_log.hpp"
+#include "hal/analog.hpp"
+#include "hal/digital.hpp"
+#include "hal/services.hpp"
+
+namespace board::sim {
+
+// An output pin: the firmware sets a logical state, the pin holds the electrical level
+// its polarity gives, and every change is recorded with its time.
+class SimDigitalOutput final : public hal::DigitalOutput {
+ public:
+  SimDigitalOutput(Output id, hal::Polarity polarity, hal::Clock& clock, OutputEventLog& log)
+      : id_(id), polarity_(polarity), clock_(clock), log_(log) {}
+
+  hal::Level level() const { return level_; }
+  // An MCU reset: the pin returns to its reset level without the firmware's say.
+  void reset(hal::Level level) { level_ = level; }
+
+ private:
+  hal::Status do_set_state(hal::State state) override {
+    const hal::Level level = hal::to_level(state, polarity_);
+    if (level != level_) {
+      level_ = level;
+      log_.record({clock_.now(), id_, level, 0});
+    }
+    return hal::Status::ok;
+  }
+
+  Output id_;
+  hal::Polarity polarity_;
+  hal::Clock& clock_;
+  OutputEventLog& log_;
+  hal::Level level_ = hal::Level::low;
+};
+
+// An input pin: the plant drives the electrical level through its wiring polarity, the
+// firmware reads it back through the polarity it was configured with.
+class SimDigitalInput final : public hal::DigitalInput {
+ public:
+  SimDigitalInput(std::function<bool()> plant_active, hal::Polarity wiring,
+                  hal::Polarity configured)
+      : plant_active_(std::move(plant_active)), wiring_(wiring), configured_(configured) {}
+
+  hal::Level level() const {
+    return hal::to_level(plant_active_() ? hal::State::active : hal::State::inactive, wiring_);
+  }
+
+ private:
+  hal::Result<hal::State> do_state() override {
+    return {hal::to_state(level(), configured_), hal::Status::ok};
+  }
+
+  std::function<bool()> plant_active_;
+  hal::Polarity wiring_;
+  hal::Polarity configured_;
+};
+
+// An ADC channel: the plant's signal, in physical units, converted with the board's
+// scaling: quantised to whole counts and clipped at 0 and full scale.
+class SimAnalogInput final : public hal::AnalogInput {
+ public:
+  SimAnalogInput(std::function<double()> plant_signal, hal::AnalogScaling scaling)
+      : plant_signal_(std::move(plant_signal)), scaling_(scaling) {}
+
+ private:
+  hal::Result<hal::Counts> do_read() override {
+    return {scaling_.to_counts(static_cast<float>(plant_signal_())), hal::Status::ok};
+  }
+
+  std::function<double()> plant_signal_;
+  hal::AnalogScaling scaling_;
+};
+
+// The DAC. Counts beyond the converter are refused; every write is recorded.
+class SimAnalogOutput final : public hal::AnalogOutput {
+ public:
+  SimAnalogOutput(hal::AnalogScaling scaling, hal::Clock& clock, OutputEventLog& log)
+      : scaling_(scaling), clock_(clock), log_(log) {}
+
+  hal::Counts counts() const { return counts_; }
+  double physical() const { return static_cast<double>(scaling_.to_physical(counts_)); }
+  void reset() { counts_ = 0; }
+
+ private:
+  hal::Status do_write(hal::Counts counts) override {
+    if (counts > scaling_.max_counts) {
+      return hal::Status::out_of_range;
+    }
+    counts_ = counts;
+    log_.record({clock_.now(), Output::drive_reference, hal::Level::low, counts});
+    return hal::Status::ok;
+  }
+
+  hal::AnalogScaling scaling_;
+  hal::Clock& clock_;
+  OutputEventLog& log_;
+  hal::Counts counts_ = 0;
+};
+
+}  // namespace board::sim

@@ -1,0 +1,145 @@
+// The simulated board's I/O fakes: polarity, scaling, recording.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "board/sim/sim_board.hpp"
+#include "sim_board_fixture.hpp"
+
+namespace {
+
+using board::sim::Output;
+using board::sim::SimBoard;
+using hal::Level;
+using hal::State;
+
+TEST(SimDigitalOutput, PolarityIsHonouredAndReachesThePlant) {
+  SimBoard b(saw::test::quiet_scenario());
+  // Out of reset every pin is low: drive off, backup selected, and (active-low) alarm on.
+  auto c = b.plant_commands();
+  EXPECT_FALSE(c.drive_forward);
+  EXPECT_FALSE(c.drive_reverse);
+  EXPECT_FALSE(c.computer_selected);
+  EXPECT_TRUE(c.alarm);
+  ASSERT_EQ(b.alarm().set_inactive(), hal::Status::ok);
+  ASSERT_EQ(b.drive_forward().set_active(), hal::Status::ok);
+  ASSERT_EQ(b.computer_select().set_active(), hal::Status::ok);
+  c = b.plant_commands();
+  EXPECT_FALSE(c.alarm);
+  EXPECT_TRUE(c.drive_forward);
+  EXPECT_TRUE(c.computer_selected);
+  // Electrical levels: the active-low alarm is high when inactive.
+  ASSERT_GE(b.output_events().size(), 3U);
+  EXPECT_EQ(b.output_events()[0].output, Output::alarm);
+  EXPECT_EQ(b.output_events()[0].level, Level::high);
+  EXPECT_EQ(b.output_events()[1].output, Output::drive_forward);
+  EXPECT_EQ(b.output_events()[1].level, Level::high);
+}
+
+TEST(SimDigitalOutput, EventsAreRecordedInOrderWithTheirTimes) {
+  SimBoard b(saw::test::quiet_scenario());
+  b.advance(hal::Duration::milliseconds(5));
+  b.drive_forward().set_active();
+  b.advance(hal::Duration::milliseconds(10));
+  b.drive_forward().set_active();  // no change, no event
+  b.drive_reference().write(2100);
+  b.advance(hal::Duration::microseconds(300));
+  b.drive_forward().set_inactive();
+  const auto& e = b.output_events();
+  ASSERT_EQ(e.size(), 3U);
+  EXPECT_EQ(e[0].output, Output::drive_forward);
+  EXPECT_EQ(e[0].at.since_boot(), hal::Duration::milliseconds(5));
+  EXPECT_EQ(e[1].output, Output::drive_reference);
+  EXPECT_EQ(e[1].counts, 2100);
+  EXPECT_EQ(e[1].at.since_boot(), hal::Duration::milliseconds(15));
+  EXPECT_EQ(e[2].level, Level::low);
+  EXPECT_EQ(e[2].at.since_boot(), hal::Duration::microseconds(15300));
+  for (std::size_t i = 1; i < e.size(); ++i) {
+    EXPECT_LE(e[i - 1].at, e[i].at);
+  }
+}
+
+TEST(SimDigitalInput, WiringAndConfiguredPolarityCombine) {
+  bool plant_active = false;
+  board::sim::SimDigitalInput nc_contact([&] { return plant_active; }, hal::Polarity::active_low,
+                                         hal::Polarity::active_low);
+  board::sim::SimDigitalInput misconfigured([&] { return plant_active; }, hal::Polarity::active_low,
+                                            hal::Polarity::active_high);
+  EXPECT_EQ(nc_contact.level(), Level::high);  // closed contact: healthy
+  EXPECT_EQ(nc_contact.state().value, State::inactive);
+  EXPECT_EQ(misconfigured.state().value, State::active);  // a wrong polarity inverts
+  plant_active = true;
+  EXPECT_EQ(nc_contact.level(), Level::low);
+  EXPECT_EQ(nc_contact.state().value, State::active);
+  EXPECT_EQ(misconfigured.state().value, State::inactive);
+}
+
+TEST(SimDigitalInput, BoardInputsReportThePlant) {
+  SimBoard b(saw::test::quiet_scenario());
+  EXPECT_EQ(b.at_loading().state().value, State::active);
+  EXPECT_EQ(b.at_entry().state().value, State::inactive);
+  EXPECT_EQ(b.emergency_stop().state().value, State::inactive);
+  EXPECT_EQ(b.drive_ready().state().value, State::active);
+  EXPECT_EQ(b.forward_limit().state().value, State::inactive);
+  b.plant().console().emergency_stop = true;
+  EXPECT_EQ(b.emergency_stop().state().value, State::active);
+  EXPECT_EQ(b.drive_ready().state().value, State::inactive);  // the chain feeds the drive
+  b.plant().console().emergency_stop = false;
+  b.plant().drive().set_faulted(true);
+  EXPECT_EQ(b.drive_ready().state().value, State::inactive);
+}
+
+TEST(SimAnalogInput, ConvertsWithTheBoardScaling) {
+  SimBoard b(saw::test::quiet_scenario(), saw::test::noiseless());
+  // Idle: 18 A no-load current, 0 rpm, 0 A armature.
+  const auto saw = b.saw_current().read();
+  ASSERT_TRUE(saw.ok());
+  EXPECT_EQ(saw.value, board::sim::kSawCurrentScaling.to_counts(18.0F));
+  EXPECT_NEAR(board::sim::kSawCurrentScaling.to_physical(saw.value), 18.0F, 0.01F);
+  EXPECT_EQ(b.tachometer().read().value, 2048);
+  EXPECT_EQ(b.armature_current().read().value, 2048);
+}
+
+TEST(AnalogScaling, QuantisesOffsetsAndClips) {
+  const hal::AnalogScaling tach = board::sim::kTachometerScaling;
+  EXPECT_FLOAT_EQ(tach.to_physical(2048), 0.0F);
+  EXPECT_FLOAT_EQ(tach.to_physical(0), -2000.0F);
+  EXPECT_NEAR(tach.to_physical(4095), 2000.0F - 2000.0F / 2048.0F, 1e-3F);
+  EXPECT_EQ(tach.to_counts(0.4F), 2048);  // below half a count rounds to zero
+  EXPECT_EQ(tach.to_counts(0.6F), 2049);
+  bool clipped = false;
+  EXPECT_EQ(tach.to_counts(5000.0F, &clipped), 4095);
+  EXPECT_TRUE(clipped);
+  EXPECT_EQ(tach.to_counts(-5000.0F, &clipped), 0);
+  EXPECT_TRUE(clipped);
+  EXPECT_EQ(tach.to_counts(std::nanf(""), &clipped), 2048);  // NaN: the safe zero
+  EXPECT_TRUE(clipped);
+  EXPECT_EQ(tach.to_counts(100.0F, &clipped), 2150);
+  EXPECT_FALSE(clipped);
+}
+
+TEST(SimAnalogOutput, DacReachesThePlantAndRefusesOutOfRange) {
+  SimBoard b(saw::test::quiet_scenario());
+  EXPECT_EQ(b.drive_reference().write(4096), hal::Status::out_of_range);
+  ASSERT_EQ(b.drive_reference().write(board::sim::kDriveReferenceScaling.to_counts(25.0F)),
+            hal::Status::ok);
+  EXPECT_NEAR(b.plant_commands().current_reference_a, 25.0, 0.05);
+  b.reset_outputs();
+  EXPECT_NEAR(b.plant_commands().current_reference_a, -100.0, 1e-9);  // 0 counts after reset
+  EXPECT_FALSE(b.plant_commands().computer_selected);  // which the select relay keeps away
+}
+
+TEST(SimBoard, ComputerDrivesTheCarriageThroughThePins) {
+  SimBoard b(saw::test::quiet_scenario());
+  b.computer_select().set_active();
+  b.drive_forward().set_active();
+  b.drive_reference().write(board::sim::kDriveReferenceScaling.to_counts(30.0F));
+  b.advance(hal::Duration::milliseconds(500));
+  EXPECT_GT(b.plant().truth().speed_rpm, 100.0);
+  EXPECT_TRUE(b.plant().truth().computer_in_control);
+  const auto tach = b.tachometer().read();
+  EXPECT_NEAR(board::sim::kTachometerScaling.to_physical(tach.value), b.plant().truth().speed_rpm,
+              b.plant().truth().speed_rpm * 0.015 + 1.0);
+}
+
+}  // namespace

@@ -1,0 +1,146 @@
+// The scenario loader: the paper's scenario loads, and every malformed field is refused
+// with a message that names it.
+#include "plant_sim/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+const std::string kProjectScenario =
+    std::string(SAW_SOURCE_DIR) + "/tools/scenarios/paper-fig6.json";
+const std::string kSharedScenario =
+    std::string(SAW_SOURCE_DIR) + "/../shared/scenarios/paper-fig6.json";
+
+nlohmann::json paper_json() {
+  std::ifstream in(kProjectScenario);
+  return nlohmann::json::parse(in);
+}
+
+TEST(ScenarioLoader, PaperScenarioLoads) {
+  const auto load = plant_sim::load_scenario_file(kProjectScenario);
+  ASSERT_TRUE(load.scenario) << load.error;
+  const plant_sim::Scenario& s = *load.scenario;
+  EXPECT_EQ(s.name, "paper-fig6");
+  EXPECT_DOUBLE_EQ(s.log.length_m, 4.0);
+  EXPECT_DOUBLE_EQ(s.log.entry_diameter_cm, 22.0);
+  EXPECT_DOUBLE_EQ(s.log.exit_diameter_cm, 35.0);
+  EXPECT_DOUBLE_EQ(s.log.hardness, 1.0);
+  ASSERT_EQ(s.log.knots.size(), 1U);
+  EXPECT_DOUBLE_EQ(s.log.knots[0].at_m, 1.2);
+  EXPECT_DOUBLE_EQ(s.log.knots[0].length_m, 0.06);
+  EXPECT_DOUBLE_EQ(s.log.knots[0].hardness, 1.8);
+  EXPECT_TRUE(s.log.hardness_profile.empty());
+  EXPECT_DOUBLE_EQ(s.saw.current_limit_a, 17.9);
+  EXPECT_DOUBLE_EQ(s.saw.no_load_current_a, 18.0);
+  EXPECT_DOUBLE_EQ(s.saw.load_coefficient_a_per_rpm_cm, 0.001196);
+  EXPECT_DOUBLE_EQ(s.saw.load_time_constant_s, 0.15);
+  EXPECT_DOUBLE_EQ(s.sensors.current_noise_a, 0.2);
+  EXPECT_EQ(s.sensors.seed, 1U);
+}
+
+TEST(ScenarioLoader, ProjectCopyMatchesTheSharedReference) {
+  if (!std::filesystem::exists(kSharedScenario)) {
+    GTEST_SKIP() << "no ../shared here; the project copy stands on its own";
+  }
+  std::ifstream shared(kSharedScenario);
+  EXPECT_EQ(nlohmann::json::parse(shared), paper_json());
+}
+
+TEST(ScenarioLoader, MissingFileAndBadJsonAreReported) {
+  const auto missing = plant_sim::load_scenario_file("/nonexistent/scenario.json");
+  EXPECT_FALSE(missing.scenario);
+  EXPECT_NE(missing.error.find("cannot be opened"), std::string::npos);
+  const auto bad = plant_sim::parse_scenario("{\"name\": \"x\",");
+  EXPECT_FALSE(bad.scenario);
+  EXPECT_NE(bad.error.find("not valid JSON"), std::string::npos);
+}
+
+struct Mutation {
+  const char* key;  // the name the message must start with
+  std::function<void(nlohmann::json&)> apply;
+};
+
+class MalformedScenario : public testing::TestWithParam<Mutation> {};
+
+TEST_P(MalformedScenario, IsRefusedNamingTheKey) {
+  nlohmann::json j = paper_json();
+  GetParam().apply(j);
+  const auto load = plant_sim::parse_scenario(j.dump());
+  EXPECT_FALSE(load.scenario);
+  EXPECT_EQ(load.error.rfind(std::string(GetParam().key) + ":", 0), 0U)
+      << "message: " << load.error;
+}
+
+using J = nlohmann::json;
+const Mutation kMutations[] = {
+    {"name", [](J& j) { j.erase("name"); }},
+    {"name", [](J& j) { j["name"] = ""; }},
+    {"description", [](J& j) { j["description"] = 3; }},
+    {"colour", [](J& j) { j["colour"] = "red"; }},
+    {"log", [](J& j) { j.erase("log"); }},
+    {"log", [](J& j) { j["log"] = 4.0; }},
+    {"log.length_m", [](J& j) { j["log"].erase("length_m"); }},
+    {"log.length_m", [](J& j) { j["log"]["length_m"] = 0.0; }},
+    {"log.length_m", [](J& j) { j["log"]["length_m"] = 30.0; }},
+    {"log.length_m", [](J& j) { j["log"]["length_m"] = "4"; }},
+    {"log.lenght_m", [](J& j) { j["log"]["lenght_m"] = 4.0; }},
+    {"log.entry_diameter_cm", [](J& j) { j["log"]["entry_diameter_cm"] = -22.0; }},
+    {"log.exit_diameter_cm", [](J& j) { j["log"]["exit_diameter_cm"] = 500.0; }},
+    {"log.hardness", [](J& j) { j["log"]["hardness"] = 0.0; }},
+    {"log.hardness_profile", [](J& j) { j["log"]["hardness_profile"] = J::array(); }},
+    {"log.hardness_profile[0]", [](J& j) { j["log"]["hardness_profile"] = {{0.5}}; }},
+    {"log.hardness_profile[1].at_m",
+     [](J& j) {
+       j["log"]["hardness_profile"] = {{1.0, 1.0}, {0.5, 1.2}};
+     }},
+    {"log.hardness_profile[0].factor",
+     [](J& j) {
+       j["log"]["hardness_profile"] = {{1.0, 0.0}};
+     }},
+    {"log.hardness_profile[0].at_m",
+     [](J& j) {
+       j["log"]["hardness_profile"] = {{9.0, 1.0}};
+     }},
+    {"log.knots", [](J& j) { j["log"]["knots"] = J::object(); }},
+    {"log.knots[0].at_m", [](J& j) { j["log"]["knots"][0]["at_m"] = 5.0; }},
+    {"log.knots[0].length_m", [](J& j) { j["log"]["knots"][0]["length_m"] = 0.0; }},
+    {"log.knots[0].length_m", [](J& j) { j["log"]["knots"][0]["length_m"] = 3.0; }},
+    {"log.knots[0].hardness", [](J& j) { j["log"]["knots"][0].erase("hardness"); }},
+    {"log.knots[0].size_m", [](J& j) { j["log"]["knots"][0]["size_m"] = 0.1; }},
+    {"saw", [](J& j) { j.erase("saw"); }},
+    {"saw.current_limit_a", [](J& j) { j["saw"]["current_limit_a"] = -1.0; }},
+    {"saw.no_load_current_a", [](J& j) { j["saw"]["no_load_current_a"] = "18"; }},
+    {"saw.load_coefficient_a_per_rpm_cm",
+     [](J& j) { j["saw"]["load_coefficient_a_per_rpm_cm"] = 0.0; }},
+    {"saw.load_time_constant_s", [](J& j) { j["saw"]["load_time_constant_s"] = 0.0; }},
+    {"saw.voltage_v", [](J& j) { j["saw"]["voltage_v"] = 380; }},
+    {"sensors", [](J& j) { j["sensors"] = J::array(); }},
+    {"sensors.current_noise_a", [](J& j) { j["sensors"]["current_noise_a"] = -0.2; }},
+    {"sensors.seed", [](J& j) { j["sensors"]["seed"] = -1; }},
+    {"sensors.seed", [](J& j) { j["sensors"]["seed"] = 1.5; }},
+    {"sensors.seed", [](J& j) { j["sensors"].erase("seed"); }},
+    {"(top level)", [](J& j) { j = J::array(); }},
+};
+
+INSTANTIATE_TEST_SUITE_P(EveryField, MalformedScenario, testing::ValuesIn(kMutations));
+
+TEST(ScenarioLoader, OptionalFieldsAreOptionalAndProfilesLoad) {
+  nlohmann::json j = paper_json();
+  j.erase("description");
+  j["log"].erase("knots");
+  j["log"]["hardness_profile"] = {{0.0, 1.0}, {2.0, 1.3}, {4.0, 0.8}};
+  const auto load = plant_sim::parse_scenario(j.dump());
+  ASSERT_TRUE(load.scenario) << load.error;
+  EXPECT_TRUE(load.scenario->log.knots.empty());
+  ASSERT_EQ(load.scenario->log.hardness_profile.size(), 3U);
+  EXPECT_DOUBLE_EQ(load.scenario->log.hardness_profile[1].factor, 1.3);
+}
+
+}  // namespace

@@ -1,0 +1,113 @@
+// The virtual sawmill: one scenario's log on the carriage, the DC drive, the saw load,
+// the analog backup and the sensors, stepped at a fixed 0.1 ms. Signals are in physical
+// units; the simulated board turns them into counts and levels.
+#pragma once
+
+#include <cstdint>
+
+#include "plant_sim/drive.hpp"
+#include "plant_sim/geometry.hpp"
+#include "plant_sim/log_profile.hpp"
+#include "plant_sim/scenario.hpp"
+
+namespace plant_sim {
+
+inline constexpr double kStepS = 1e-4;
+inline constexpr std::int64_t kStepUs = 100;
+
+struct AnalogBackupParameters {
+  // The original analog speed regulator, a type-II PI on the same drive (docs/plant.md).
+  double gain_a_per_rpm = 0.9;
+  double integral_time_s = 0.07;
+};
+
+struct MeasurementParameters {
+  double armature_current_noise_a = 0.2;
+  double tach_ripple_fraction = 0.01;  // commutator ripple of the tachogenerator
+  int tach_ripple_cycles_per_rev = 16;
+  double tach_filter_s = 0.001;  // RC filter ahead of the ADC
+};
+
+struct PlantConfig {
+  DriveParameters drive;
+  CarriageGeometry geometry;
+  AnalogBackupParameters backup;
+  MeasurementParameters measurement;
+};
+
+// The computer's outputs as the plant sees them (logical, after the wiring).
+struct ComputerCommands {
+  bool drive_forward = false;
+  bool drive_reverse = false;
+  bool computer_selected = false;  // false: the analog backup drives
+  bool alarm = false;
+  double current_reference_a = 0.0;  // the speed PI's output, the current loop's reference
+};
+
+// The operator's side: the analog backup's controls and the emergency stop.
+struct OperatorConsole {
+  int backup_direction = 0;  // +1 forward, -1 reverse, 0 stop
+  double backup_speed_rpm = 0.0;
+  bool emergency_stop = false;
+};
+
+struct Sensors {
+  bool emergency_stop = false;
+  bool drive_ready = false;
+  PositionSensors position;
+};
+
+enum class AnalogSignal { saw_current, tachometer, armature_current };
+
+// The true state, for traces and for judging a run; the firmware never sees it.
+struct Truth {
+  double time_s = 0.0;
+  double position_m = 0.0;
+  double cut_position_m = 0.0;
+  double speed_rpm = 0.0;
+  double feed_m_min = 0.0;
+  double armature_current_a = 0.0;
+  double load_current_a = 0.0;  // I_A
+  double kj_a_per_rpm = 0.0;    // K_j(x), 0 out of the wood
+  bool in_wood = false;
+  bool computer_in_control = false;
+};
+
+class Sawmill {
+ public:
+  explicit Sawmill(const Scenario& scenario, const PlantConfig& config = {});
+
+  void command(const ComputerCommands& commands) { commands_ = commands; }
+  OperatorConsole& console() { return console_; }
+  CarriageDrive& drive() { return drive_; }
+
+  void step();  // one fixed step of kStepS
+  std::uint64_t step_index() const { return step_; }
+
+  double measured(AnalogSignal signal) const;
+  Sensors sensors() const;
+  const Truth& truth() const { return truth_; }
+  const LogProfile& log() const { return log_; }
+  const Scenario& scenario() const { return scenario_; }
+  const PlantConfig& config() const { return config_; }
+  double moving_mass_kg() const { return moving_mass_kg_; }
+
+ private:
+  DriveTerminals terminals();
+  void update_truth();
+
+  Scenario scenario_;
+  PlantConfig config_;
+  LogProfile log_;
+  CarriageDrive drive_;
+  ComputerCommands commands_;
+  OperatorConsole console_;
+  double moving_mass_kg_;
+  double load_current_a_ = 0.0;
+  double tach_filtered_rpm_ = 0.0;
+  double backup_integral_a_ = 0.0;
+  std::uint64_t step_ = 0;
+  Truth truth_;
+};
+
+}  // namespace plant_sim
