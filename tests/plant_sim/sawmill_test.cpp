@@ -127,6 +127,16 @@ TEST(Sawmill, SensorsFollowTheGeometry) {
   EXPECT_EQ(m.truth().load_current_a < 5.0, true);  // decaying once out of the wood
 }
 
+TEST(Sawmill, LogPlacementOnTheCarriageShiftsWhereTheCutBegins) {
+  plant_sim::PlantConfig config;
+  config.geometry.log_face_offset_m = -0.5;  // face laid half a metre behind the face line
+  Sawmill m(uniform_log(30.0), config);
+  feed_on_backup(m, 300.0);
+  run_until(m, [&] { return m.truth().in_wood; });
+  EXPECT_NEAR(m.truth().position_m, config.geometry.blade_position_m + 0.5, 1e-3);
+  EXPECT_NEAR(m.truth().cut_position_m, 0.0, 1e-3);
+}
+
 TEST(Sawmill, SawCurrentMeasurementIsNoLoadPlusLoadPlusScenarioNoise) {
   Sawmill m(uniform_log(30.0, 0.2, 7));
   double sum = 0.0;

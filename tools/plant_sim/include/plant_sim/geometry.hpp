@@ -1,14 +1,18 @@
 // Where things are along the rails, and what the position sensors report.
 //
 // Rail coordinate p is the carriage position, + forward. The log lies on the carriage
-// with its entry face at p and its tail at p - L. The blade's cutting line is at
-// blade_position_m, so the blade has cut x = p - blade_position_m into the log.
+// with its entry face at p + log_face_offset_m and its tail L behind that. The blade's
+// cutting line is at blade_position_m, so the blade has cut
+// x = p + log_face_offset_m - blade_position_m into the log. The loading and entry cams
+// are fixed on the machine; the entry cam is placed for a log laid at offset 0, the
+// carriage's face line.
 #pragma once
 
 namespace plant_sim {
 
 struct CarriageGeometry {
   double loading_position_m = 0.0;         // the loading deck
+  double log_face_offset_m = 0.0;          // where the log\'s entry face lies on the carriage
   double blade_position_m = 2.5;           // cutting line
   double entry_gap_m = 0.15;               // entry point: log face this far before the blade
   double position_sensor_band_m = 0.02;    // +- window of the loading and entry cams
@@ -22,7 +26,9 @@ struct CarriageGeometry {
   double forward_limit_m(double max_log_length_m) const {
     return blade_position_m + max_log_length_m + forward_limit_margin_m;
   }
-  double cut_position_m(double carriage_m) const { return carriage_m - blade_position_m; }
+  double cut_position_m(double carriage_m) const {
+    return carriage_m + log_face_offset_m - blade_position_m;
+  }
 };
 
 struct PositionSensors {
