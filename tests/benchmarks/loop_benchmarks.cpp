@@ -67,7 +67,7 @@ void BM_LoadLoopTick(benchmark::State& state) {
     state.SkipWithError("configure failed");
     return;
   }
-  control::IncrementalPid<float> pid({50.0F, 1500.0F, 30.0F});
+  control::IncrementalPid<float> pid({50.0F, 1500.0F, 30.0F, 30.0F});
   pid.switch_in(136.0F, 0.0F);
   float current = 0.0F;
   float kj = 0.0263F;

@@ -48,7 +48,7 @@ int main() {
     return 1;
   }
   identification::KjEstimator<float> estimator;
-  control::IncrementalPid<float> pid({50.0F, 1500.0F, 30.0F});
+  control::IncrementalPid<float> pid({50.0F, 1500.0F, 30.0F, 30.0F});
   pid.switch_in(136.0F, 0.0F);
   control::IncrementalPi<float> pi({0.9F, 0.079F, 0.005F, {-120.0F, 120.0F}});
   pi.initialise(0.0F, 0.0F);

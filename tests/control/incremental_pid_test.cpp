@@ -19,7 +19,7 @@ using Coefficients = control::PidCoefficients<float>;
 constexpr Coefficients kPid{2.0F, -2.5F, 0.6F};
 
 TEST(IncrementalPid, OutputAndRateLimitsHold) {
-  Pid pid(Limits{100.0F, 900.0F, 20.0F});
+  Pid pid(Limits{100.0F, 900.0F, 20.0F, 20.0F});
   pid.switch_in(300.0F, 0.0F);
   float previous = pid.output();
   for (int k = 0; k < 200; ++k) {
@@ -33,6 +33,16 @@ TEST(IncrementalPid, OutputAndRateLimitsHold) {
   EXPECT_EQ(pid.output(), 100.0F);
   EXPECT_EQ(pid.status(), control::PidStepStatus::output_limited);
   EXPECT_TRUE(pid.at_limit());
+}
+
+TEST(IncrementalPid, FallsFasterThanItRises) {
+  Pid pid(Limits{0.0F, 1000.0F, 5.0F, 25.0F});
+  pid.switch_in(500.0F, 0.0F);
+  const Coefficients strong{10.0F, -9.0F, 0.0F};
+  EXPECT_FLOAT_EQ(pid.step(100.0F, strong), 505.0F);  // recovery: 5 per step at most
+  EXPECT_EQ(pid.status(), control::PidStepStatus::rate_limited);
+  EXPECT_FLOAT_EQ(pid.step(-100.0F, strong), 480.0F);  // back-off: 25 per step
+  EXPECT_EQ(pid.status(), control::PidStepStatus::rate_limited);
 }
 
 TEST(IncrementalPid, NothingAccumulatesPastALimitAndItLeavesOnTheSignChange) {
@@ -50,7 +60,7 @@ TEST(IncrementalPid, NothingAccumulatesPastALimitAndItLeavesOnTheSignChange) {
 }
 
 TEST(IncrementalPid, SwitchInIsBumpless) {
-  Pid pid(Limits{0.0F, 1000.0F, 50.0F});
+  Pid pid(Limits{0.0F, 1000.0F, 50.0F, 50.0F});
   const float entry_speed_rpm = 136.0F;
   const float error_a = 4.0F;
   pid.switch_in(entry_speed_rpm, error_a);
@@ -112,7 +122,7 @@ struct LoopRun {
 LoopRun run_closed_loop(double kj, double max_feed_rpm, int steps) {
   control::SelfTuner<float> tuner;
   EXPECT_EQ(tuner.configure({}), control::TunerError::none);
-  Pid pid(Limits{50.0F, static_cast<float>(max_feed_rpm), 30.0F});
+  Pid pid(Limits{50.0F, static_cast<float>(max_feed_rpm), 30.0F, 30.0F});
   LoadPlant plant{kj};
   constexpr double kEntryRpm = 136.0;
   constexpr double kSetpointA = 17.9;
@@ -167,7 +177,7 @@ TEST(IncrementalPidClosedLoop, RecoversFromSaturationWithoutWindup) {
   // sits on the limit. Raising K_j (a knot) must bring it off at once.
   control::SelfTuner<float> tuner;
   ASSERT_EQ(tuner.configure({}), control::TunerError::none);
-  Pid pid(Limits{50.0F, 400.0F, 30.0F});
+  Pid pid(Limits{50.0F, 400.0F, 30.0F, 30.0F});
   LoadPlant plant{0.001196 * 22.0};
   plant.advance(136.0, 2.0);
   pid.switch_in(136.0F, static_cast<float>(17.9 - plant.current_a));

@@ -67,7 +67,7 @@ class IncrementalPi {
                 : PidCoefficients<Scalar>{Scalar{0}, Scalar{0}, Scalar{0}}),
         law_(error_ == PiConfigError::none
                  ? config.limits
-                 : OutputLimits<Scalar>{Scalar{0}, Scalar{0}, Scalar{1}}) {}
+                 : OutputLimits<Scalar>{Scalar{0}, Scalar{0}, Scalar{1}, Scalar{1}}) {}
 
   constexpr void initialise(Scalar output, Scalar error) { law_.switch_in(output, error); }
   constexpr Scalar step(Scalar error) { return law_.step(error, coefficients_); }

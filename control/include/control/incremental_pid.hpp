@@ -17,18 +17,20 @@ template <Real Scalar>
 struct OutputLimits {
   Scalar minimum;
   Scalar maximum;
-  // Largest |u(k) - u(k-1)|, in output units per sample; +infinity for none.
-  Scalar max_step = std::numeric_limits<Scalar>::infinity();
+  // Largest rise and fall of u per sample, in output units; +infinity for none. A feed
+  // controller backs off faster than it recovers, so the two differ.
+  Scalar max_rise = std::numeric_limits<Scalar>::infinity();
+  Scalar max_fall = std::numeric_limits<Scalar>::infinity();
 
   constexpr bool valid() const {
-    return is_finite(minimum) && is_finite(maximum) && minimum <= maximum && max_step == max_step &&
-           max_step > Scalar{0};
+    return is_finite(minimum) && is_finite(maximum) && minimum <= maximum && max_rise == max_rise &&
+           max_fall == max_fall && max_rise > Scalar{0} && max_fall > Scalar{0};
   }
 };
 
 enum class PidStepStatus : std::uint8_t {
   ok,
-  rate_limited,    // |du| was cut to max_step
+  rate_limited,    // du was cut to max_rise or -max_fall
   output_limited,  // u sits on minimum or maximum
   held,            // error or coefficients not finite or absurd: output held, history untouched
 };
@@ -42,7 +44,8 @@ class IncrementalPid {
 
   constexpr bool set_limits(const OutputLimits<Scalar>& limits) {
     limits_valid_ = limits.valid();
-    limits_ = limits_valid_ ? limits : OutputLimits<Scalar>{Scalar{0}, Scalar{0}, Scalar{1}};
+    limits_ =
+        limits_valid_ ? limits : OutputLimits<Scalar>{Scalar{0}, Scalar{0}, Scalar{1}, Scalar{1}};
     output_ = clamp(output_, limits_.minimum, limits_.maximum);
     return limits_valid_;
   }
@@ -66,7 +69,7 @@ class IncrementalPid {
     const Scalar increment = c.p0 * error + c.p1 * error_[0] + c.p2 * error_[1];
     error_[1] = error_[0];
     error_[0] = error;
-    const Scalar limited = clamp(increment, -limits_.max_step, limits_.max_step);
+    const Scalar limited = clamp(increment, -limits_.max_fall, limits_.max_rise);
     const Scalar unclamped = output_ + limited;
     output_ = clamp(unclamped, limits_.minimum, limits_.maximum);
     if (output_ != unclamped) {
@@ -88,7 +91,7 @@ class IncrementalPid {
   constexpr const OutputLimits<Scalar>& limits() const { return limits_; }
 
  private:
-  OutputLimits<Scalar> limits_{Scalar{0}, Scalar{0}, Scalar{1}};
+  OutputLimits<Scalar> limits_{Scalar{0}, Scalar{0}, Scalar{1}, Scalar{1}};
   Scalar output_ = Scalar{0};
   Scalar error_[2] = {Scalar{0}, Scalar{0}};  // e(k-1), e(k-2)
   // Inside this every product and sum of step() is finite even in float
