@@ -51,6 +51,13 @@ class SimBoard {
   // DAC to 0 counts. The plant, and the parameter store, keep their state.
   void reset_outputs();
 
+  // The fakes themselves, for fault injection.
+  SimAnalogInput& saw_current_fake() { return saw_current_; }
+  SimAnalogInput& tachometer_fake() { return tachometer_; }
+  SimAnalogInput& armature_current_fake() { return armature_current_; }
+  SimDigitalInput& tail_fake() { return tail_; }
+  SimDigitalInput& log_face_fake() { return log_face_; }
+
   plant_sim::Sawmill& plant() { return plant_; }
   const OutputEventLog& output_events() const { return events_; }
   hal::Instant now() const { return clock_.current(); }

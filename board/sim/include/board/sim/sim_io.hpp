@@ -48,8 +48,13 @@ class SimDigitalInput final : public hal::DigitalInput {
       : plant_active_(std::move(plant_active)), wiring_(wiring), configured_(configured) {}
 
   hal::Level level() const {
-    return hal::to_level(plant_active_() ? hal::State::active : hal::State::inactive, wiring_);
+    const bool plant = plant_active_();
+    const bool seen = fault_ ? fault_(plant) : plant;
+    return hal::to_level(seen ? hal::State::active : hal::State::inactive, wiring_);
   }
+  // Fault injection: the sensor reports fault(what the plant says) instead.
+  void set_fault(std::function<bool(bool)> fault) { fault_ = std::move(fault); }
+  void clear_fault() { fault_ = nullptr; }
 
  private:
   hal::Result<hal::State> do_state() override {
@@ -57,6 +62,7 @@ class SimDigitalInput final : public hal::DigitalInput {
   }
 
   std::function<bool()> plant_active_;
+  std::function<bool(bool)> fault_;
   hal::Polarity wiring_;
   hal::Polarity configured_;
 };
@@ -68,12 +74,20 @@ class SimAnalogInput final : public hal::AnalogInput {
   SimAnalogInput(std::function<double()> plant_signal, hal::AnalogScaling scaling)
       : plant_signal_(std::move(plant_signal)), scaling_(scaling) {}
 
+  // Fault injection: the channel converts fault(the plant's signal) instead, in physical
+  // units before the converter (so open, shorted and stuck wiring all look as they do).
+  void set_fault(std::function<double(double)> fault) { fault_ = std::move(fault); }
+  void clear_fault() { fault_ = nullptr; }
+
  private:
   hal::Result<hal::Counts> do_read() override {
-    return {scaling_.to_counts(static_cast<float>(plant_signal_())), hal::Status::ok};
+    const double plant = plant_signal_();
+    const double seen = fault_ ? fault_(plant) : plant;
+    return {scaling_.to_counts(static_cast<float>(seen)), hal::Status::ok};
   }
 
   std::function<double()> plant_signal_;
+  std::function<double(double)> fault_;
   hal::AnalogScaling scaling_;
 };
 

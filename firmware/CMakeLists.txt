@@ -1,0 +1,17 @@
+# The firmware application above the HAL: loops, cycle, supervisor, operator link and
+# parameters. Freestanding; the composition root of each board instantiates it.
+add_library(firmware STATIC
+  src/background.cpp
+  src/config.cpp
+  src/cycle.cpp
+  src/firmware.cpp
+  src/load_loop.cpp
+  src/motion.cpp
+  src/operator_commands.cpp
+  src/parameter_storage.cpp
+  src/reports.cpp
+  src/speed_loop.cpp
+  src/text.cpp)
+target_include_directories(firmware PUBLIC include)
+target_link_libraries(firmware PUBLIC hal control identification)
+saw_firmware_library(firmware)

@@ -1,0 +1,98 @@
+// Every tunable of the firmware, in one validated struct. Units are in the names; the
+// limits and the reasoning for each default are in parameter_table.hpp and
+// docs/firmware.md. The paper's values are the defaults where they are sound (rho, r,
+// the 8-sample start, the 8 m/min entry, 17.9 A); the speed PI is derived from the
+// drive instead, because the paper's printed gains are not stable (digest item 3).
+#pragma once
+
+#include <cstdint>
+
+namespace firmware {
+
+struct Config {
+  // The cut.
+  float current_setpoint_a = 17.9F;  // I_A*: permitted load current above no-load
+  float no_load_current_a = 18.0F;   // I0, subtracted from the saw current
+  float entry_feed_m_min = 8.0F;     // constant feed while the blade enters; at most 8
+  float entry_length_m = 0.15F;      // how far the blade goes in at entry feed
+  float min_cut_feed_m_min = 3.0F;   // floor while cutting
+  float max_cut_feed_m_min = 80.0F;
+  float feed_rise_m_min_per_s = 60.0F;   // recovery rate of the feed (1 m/s^2)
+  float feed_fall_m_min_per_s = 150.0F;  // back-off rate, faster (2.5 m/s^2)
+  float feed_override_percent = 100.0F;  // operator override, can only lower the feed
+  float monitor_only = 0.0F;             // 1: fixed feed, control loop open
+  float monitor_feed_m_min = 20.0F;      // the fixed feed of monitor-only mode
+
+  // Travel.
+  float approach_feed_m_min = 40.0F;
+  float return_feed_m_min = 60.0F;
+  float creep_feed_m_min = 4.0F;  // final approach to a cam
+  float acceleration_m_s2 = 1.5F;
+  float braking_m_s2 = 2.5F;  // tail stop, immediate stop, feed back-off
+
+  // Identification (docs/identification.md).
+  float forgetting_factor = 0.6F;
+  float entry_samples = 8.0F;  // N of the one-shot start
+  float kj_initial_a_per_rpm = 0.0359F;
+  float kj_min_a_per_rpm = 0.002F;
+  float kj_max_a_per_rpm = 0.5F;
+  float excitation_min_feed_m_min = 2.4F;  // 40 rpm
+  float estimator_reject_limit = 25.0F;    // consecutive rejections before a fault (1 s)
+
+  // Self-tuning (docs/self-tuning.md).
+  float load_time_constant_s = 0.15F;  // T_j of the saw wheels (identification too)
+  float control_weight = 0.5F;         // r, per-unit
+  float horizon_samples = 40.0F;
+  float speed_loop_time_constant_s = 0.085F;  // T_N of the closed speed loop, measured
+  float speed_loop_gain = 1.0F;               // K_N
+  float current_base_a = 35.9F;               // 1 pu: saw motor rated current
+  float speed_base_rpm = 1500.0F;             // 1 pu: DC motor rated speed
+
+  // Speed loop (5 ms PI), designed for the drive in docs/plant.md.
+  float speed_pi_gain_a_per_rpm = 0.75F;
+  float speed_pi_integral_time_s = 0.084F;
+  float speed_reference_filter_s = 0.084F;  // cancels the PI zero: a first-order loop
+  float armature_current_limit_a = 80.0F;
+
+  // Protection.
+  float overcurrent_margin_a = 6.0F;  // hard trip above setpoint + margin ...
+  float overcurrent_time_s = 0.2F;    // ... held this long
+  float tach_lost_current_a = 40.0F;  // this much armature current with no speed ...
+  float tach_lost_time_s = 0.3F;      // ... for this long means a lost tachometer
+  float sensor_stuck_time_s = 2.0F;   // an input frozen to the count this long
+  float link_timeout_s = 2.0F;        // remote control without a command this long
+  float standstill_rpm = 3.0F;
+  float direction_dead_time_s = 0.2F;  // standstill held this long before a reversal
+
+  // Machine geometry.
+  float loading_to_entry_m = 2.35F;    // loading cam to entry cam
+  float face_beam_to_blade_m = 0.02F;  // log-face photocell ahead of the cutting line
+  float tail_warning_m = 0.10F;        // the tail sensor fires this far before the exit
+  float cam_half_width_m = 0.02F;
+  float feed_per_rpm_m_s = 0.00098F;  // K1
+};
+
+enum class ConfigError : std::uint8_t {
+  none,
+  out_of_range,        // a value outside its table limits (which one: error_index)
+  not_integer,         // an integer-valued parameter with a fraction
+  inconsistent_feeds,  // min > max, entry above the maximum, creep above approach
+  inconsistent_kj,     // kj_min < kj_initial < kj_max violated
+};
+
+struct ConfigCheck {
+  ConfigError error;
+  int index;  // into the parameter table, or -1
+};
+
+ConfigCheck validate(const Config& config);
+
+// rpm <-> m/min through K1.
+constexpr float rpm_from_m_min(float m_min, float feed_per_rpm_m_s) {
+  return m_min / (60.0F * feed_per_rpm_m_s);
+}
+constexpr float m_min_from_rpm(float rpm, float feed_per_rpm_m_s) {
+  return rpm * feed_per_rpm_m_s * 60.0F;
+}
+
+}  // namespace firmware

@@ -1,0 +1,113 @@
+// The carriage cycle (docs/firmware.md draws it): idle at loading, approach, entry, cut,
+// tail stop, return, set next board, and back to loading after the last board; with
+// hold, stop, fault and backup reachable from everywhere. It runs in the 5 ms tick and
+// decides the direction and the speed target; it never touches the HAL.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/config.hpp"
+#include "firmware/faults.hpp"
+#include "firmware/motion.hpp"
+
+namespace firmware {
+
+enum class CycleState : std::uint8_t {
+  idle,               // at the loading position, drive off
+  approach,           // forward to the saw entry point
+  entry,              // constant low feed into the log, current loop open
+  cut,                // closed-loop self-tuning feed
+  tail_stop,          // braking as the tail leaves the blade
+  return_to_entry,    // fast reverse to the entry point
+  set_next_board,     // at the entry point, waiting for the next board
+  return_to_loading,  // after the last board
+  hold,               // feed hold: stopped in place, resumable
+  stopping,           // operator stop or a stopping fault: decelerating
+  stopped,            // at standstill, drive off, cycle aborted
+  backup,             // the analog backup drives; the computer tracks it
+  count_,
+};
+
+const char* name(CycleState s);
+
+enum class CycleCommand : std::uint8_t {
+  log_loaded,
+  start,
+  stop,
+  hold,
+  resume,
+  next_board,
+  last_board,  // no more boards: return to loading
+  home,        // from stopped: return to loading
+  reset,       // clear faults whose cause has gone
+  to_backup,
+  to_computer,
+};
+
+enum class CommandResult : std::uint8_t {
+  accepted,
+  wrong_state,
+  faults_latched,
+  log_not_loaded,
+};
+
+// What the cycle needs from the rest of the 5 ms tick and from the 40 ms loop.
+struct CycleInputs {
+  float speed_rpm = 0.0F;
+  float position_m = 0.0F;  // odometry, 0 at the loading cam
+  bool at_loading = false;
+  bool at_entry = false;
+  bool log_face = false;
+  bool tail = false;
+  float cut_feed_rpm = 0.0F;           // the 40 ms loop's feed for the cut
+  bool estimator_ready = false;        // the one-shot start has its estimate
+  bool current_gone = false;           // the load current has fallen to no-load in the cut
+  bool cutting_current = false;        // the saw is under load (for a take-over)
+  Reaction reaction = Reaction::warn;  // the worst latched fault
+  bool drive_feedback_ok = true;       // tachometer and drive trustworthy (else drive off)
+};
+
+struct CycleOutputs {
+  Direction direction = Direction::none;
+  float target_rpm = 0.0F;  // signed
+  bool braking = false;     // use the braking rate rather than the normal deceleration
+  bool drive_off = false;   // release the directions and the reference at once
+  bool computer_in_control = true;
+  bool cutting = false;          // the blade is in the wood (for the estimator)
+  float cut_position_m = -1.0F;  // how far the blade is into the log, estimated
+  bool face_missing = false;     // the entry has gone too far without the log face
+  bool entry_stalled = false;    // the entry has gone too far without a K_j estimate
+};
+
+class CarriageCycle {
+ public:
+  CycleState state() const { return state_; }
+  CommandResult command(CycleCommand c, bool faults_latched);
+  CycleOutputs step(const CycleInputs& in, const Config& config, float dt_s);
+
+  bool log_loaded() const { return log_loaded_; }
+  std::uint32_t boards_cut() const { return boards_; }
+  // How the last cut ended: by the tail sensor, or by the current cross-check.
+  bool last_end_by_tail_sensor() const { return ended_by_tail_; }
+  // Set when the tail stop came from the current alone (the sensor disagreed).
+  bool tail_disagreement() const { return tail_disagreement_; }
+  float entry_travel_m() const { return entry_travel_m_; }
+
+ private:
+  void enter(CycleState s);
+  bool moving_state() const;
+
+  CycleState state_ = CycleState::idle;
+  CycleState held_ = CycleState::idle;  // the state a hold resumes
+  bool log_loaded_ = false;
+  bool face_seen_ = false;
+  float face_position_m_ = 0.0F;
+  float entry_start_m_ = 0.0F;
+  float entry_travel_m_ = 0.0F;
+  bool ended_by_tail_ = false;
+  bool tail_disagreement_ = false;
+  bool reaching_cam_ = false;  // a return has found its cam and is stopping on it
+  std::uint32_t boards_ = 0;
+};
+
+}  // namespace firmware

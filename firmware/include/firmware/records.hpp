@@ -1,0 +1,82 @@
+// The records that pass between the firmware's contexts (handover.hpp carries them).
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/cycle.hpp"
+
+namespace firmware {
+
+inline constexpr int kTicksPerWindow = 8;  // 5 ms ticks per 40 ms tick
+
+struct TickSample {
+  float saw_current_a;  // total, with the no-load current
+  float speed_rpm;
+  float armature_current_a;
+};
+
+// What the 5 ms loop saw over the last 40 ms, published when its eighth tick completes.
+struct TickWindow {
+  TickSample samples[kTicksPerWindow];
+  std::uint32_t number;  // counts windows; a jump means the 40 ms loop missed one
+  std::uint32_t ticks;   // 5 ms ticks since start
+  std::int64_t time_us;
+  CycleState state;
+  bool computer_in_control;
+  bool cutting;
+  bool saturated;  // the speed PI sat on its current limit in this window
+  float position_m;
+  float cut_position_m;
+  float speed_reference_rpm;
+  std::uint32_t faults;
+  std::uint32_t boards;
+  bool last_end_by_tail;  // the last cut ended on the tail sensor (not the current)
+};
+
+// The 40 ms loop's answer to the 5 ms loop.
+struct LoadOutput {
+  float feed_rpm;
+  bool estimator_ready;
+  bool current_gone;          // at no-load for a while in the cut: the tail cross-check
+  bool cutting_current;       // the saw is loaded (for a take-over from the backup)
+  std::uint32_t slow_causes;  // faults the 40 ms loop sees present
+  std::uint32_t window;       // the window it answered
+};
+
+struct TelemetryRecord {
+  std::int64_t time_us;
+  CycleState state;
+  float position_m;
+  float feed_m_min;
+  float load_current_a;  // I_A, mean over the 40 ms
+  float setpoint_a;      // effective, after the override
+  float kj_a_per_rpm;
+  float p0, p1, p2;
+  std::uint32_t faults;
+};
+
+struct BoardRecord {
+  std::uint32_t number;
+  float length_m;
+  float cut_time_s;
+  float mean_feed_m_min;
+  float min_feed_m_min;
+  float peak_current_a;
+  float mean_current_a;
+  float mean_kj_a_per_rpm;
+  float max_kj_a_per_rpm;
+  std::uint32_t faults;
+};
+
+struct CommandRequest {
+  std::uint32_t id;
+  CycleCommand command;
+};
+
+struct CommandReply {
+  std::uint32_t id;
+  CommandResult result;
+  std::uint32_t faults_remaining;  // after a reset
+};
+
+}  // namespace firmware

@@ -1,0 +1,52 @@
+#include "firmware/config.hpp"
+
+#include "firmware/parameter_table.hpp"
+
+namespace firmware {
+namespace {
+
+bool is_whole(float v) {
+  return static_cast<float>(static_cast<std::int32_t>(v)) == v;
+}
+
+}  // namespace
+
+ConfigCheck validate(const Config& c) {
+  for (std::size_t i = 0; i < kParameterCount; ++i) {
+    const ParameterInfo& p = kParameters[i];
+    const float v = c.*p.field;
+    // The negated comparison also catches NaN.
+    if (!(v >= p.minimum && v <= p.maximum)) {
+      return {ConfigError::out_of_range, static_cast<int>(i)};
+    }
+    if (p.integer && !is_whole(v)) {
+      return {ConfigError::not_integer, static_cast<int>(i)};
+    }
+  }
+  if (c.min_cut_feed_m_min >= c.max_cut_feed_m_min || c.entry_feed_m_min > c.max_cut_feed_m_min ||
+      c.creep_feed_m_min > c.approach_feed_m_min || c.creep_feed_m_min > c.return_feed_m_min ||
+      c.monitor_feed_m_min > c.max_cut_feed_m_min) {
+    return {ConfigError::inconsistent_feeds, -1};
+  }
+  if (!(c.kj_min_a_per_rpm < c.kj_initial_a_per_rpm &&
+        c.kj_initial_a_per_rpm < c.kj_max_a_per_rpm)) {
+    return {ConfigError::inconsistent_kj, -1};
+  }
+  return {ConfigError::none, -1};
+}
+
+int find_parameter(const char* name, std::size_t length) {
+  for (std::size_t i = 0; i < kParameterCount; ++i) {
+    const char* candidate = kParameters[i].name;
+    std::size_t j = 0;
+    while (j < length && candidate[j] != '\0' && candidate[j] == name[j]) {
+      ++j;
+    }
+    if (j == length && candidate[j] == '\0') {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+}  // namespace firmware

@@ -1,0 +1,279 @@
+#include "firmware/cycle.hpp"
+
+#include "control/numeric.hpp"
+
+namespace firmware {
+namespace {
+
+// The entry feed is never above 8 m/min, whatever the configuration says.
+constexpr float kEntryFeedCapMMin = 8.0F;
+// The log face must appear within this distance of the entry cam (the entry gap is
+// 0.15 m), or there is no log where one should be.
+constexpr float kFaceSearchM = 0.6F;
+// An entry that cannot start the estimator within this much wood is abandoned.
+constexpr float kEntryGiveUpM = 1.0F;
+
+}  // namespace
+
+const char* name(CycleState s) {
+  constexpr const char* kNames[] = {
+      "idle",           "approach",          "entry", "cut",      "tail_stop", "return_to_entry",
+      "set_next_board", "return_to_loading", "hold",  "stopping", "stopped",   "backup"};
+  static_assert(sizeof(kNames) / sizeof(kNames[0]) == static_cast<int>(CycleState::count_));
+  return kNames[static_cast<int>(s)];
+}
+
+bool CarriageCycle::moving_state() const {
+  switch (state_) {
+    case CycleState::approach:
+    case CycleState::entry:
+    case CycleState::cut:
+    case CycleState::tail_stop:
+    case CycleState::return_to_entry:
+    case CycleState::return_to_loading:
+      return true;
+    default:
+      return false;
+  }
+}
+
+void CarriageCycle::enter(CycleState s) {
+  state_ = s;
+  reaching_cam_ = false;
+}
+
+CommandResult CarriageCycle::command(CycleCommand c, bool faults_latched) {
+  switch (c) {
+    case CycleCommand::stop:
+      if (state_ != CycleState::stopped && state_ != CycleState::backup) {
+        enter(CycleState::stopping);
+      }
+      return CommandResult::accepted;
+    case CycleCommand::hold:
+      if (moving_state()) {
+        held_ = state_;
+        enter(CycleState::hold);
+      }
+      return CommandResult::accepted;
+    case CycleCommand::reset:
+      return CommandResult::accepted;  // the caller clears the faults
+    case CycleCommand::to_backup:
+      enter(CycleState::backup);
+      return CommandResult::accepted;
+    default:
+      break;
+  }
+  if (faults_latched && c != CycleCommand::log_loaded) {
+    return CommandResult::faults_latched;
+  }
+  switch (c) {
+    case CycleCommand::log_loaded:
+      if (state_ != CycleState::idle) {
+        return CommandResult::wrong_state;
+      }
+      log_loaded_ = true;
+      return CommandResult::accepted;
+    case CycleCommand::start:
+      if (state_ != CycleState::idle) {
+        return CommandResult::wrong_state;
+      }
+      if (!log_loaded_) {
+        return CommandResult::log_not_loaded;
+      }
+      boards_ = 0;
+      enter(CycleState::approach);
+      return CommandResult::accepted;
+    case CycleCommand::resume:
+      if (state_ != CycleState::hold) {
+        return CommandResult::wrong_state;
+      }
+      enter(held_);
+      return CommandResult::accepted;
+    case CycleCommand::next_board:
+      if (state_ != CycleState::set_next_board) {
+        return CommandResult::wrong_state;
+      }
+      face_seen_ = false;
+      entry_travel_m_ = 0.0F;
+      enter(CycleState::entry);
+      return CommandResult::accepted;
+    case CycleCommand::last_board:
+      if (state_ != CycleState::set_next_board) {
+        return CommandResult::wrong_state;
+      }
+      enter(CycleState::return_to_loading);
+      return CommandResult::accepted;
+    case CycleCommand::home:
+      if (state_ != CycleState::stopped) {
+        return CommandResult::wrong_state;
+      }
+      enter(CycleState::return_to_loading);
+      return CommandResult::accepted;
+    case CycleCommand::to_computer:
+      if (state_ != CycleState::backup) {
+        return CommandResult::wrong_state;
+      }
+      enter(CycleState::stopped);  // step() decides cut or stop from what it sees
+      held_ = CycleState::backup;
+      return CommandResult::accepted;
+    default:
+      return CommandResult::wrong_state;
+  }
+}
+
+CycleOutputs CarriageCycle::step(const CycleInputs& in, const Config& c, float dt_s) {
+  (void)dt_s;
+  const float k1 = c.feed_per_rpm_m_s;
+  const float standstill = c.standstill_rpm;
+  const bool still = control::abs(in.speed_rpm) < standstill;
+  const float accel_rpm_s = c.acceleration_m_s2 / k1;
+  const float entry_rpm = rpm_from_m_min(control::min(c.entry_feed_m_min, kEntryFeedCapMMin), k1);
+  const float creep_rpm = rpm_from_m_min(c.creep_feed_m_min, k1);
+  const float entry_cam_m = c.loading_to_entry_m;
+  CycleOutputs out;
+
+  // Faults decide first.
+  if (in.reaction == Reaction::backup && state_ != CycleState::backup) {
+    enter(CycleState::backup);
+  } else if ((in.reaction == Reaction::controlled_stop ||
+              in.reaction == Reaction::immediate_stop) &&
+             state_ != CycleState::stopping && state_ != CycleState::stopped &&
+             state_ != CycleState::backup) {
+    enter(CycleState::stopping);
+  } else if (in.reaction == Reaction::feed_hold && moving_state()) {
+    held_ = state_;
+    enter(CycleState::hold);
+  }
+  out.braking = in.reaction == Reaction::immediate_stop;
+  out.drive_off = in.reaction == Reaction::immediate_stop && !in.drive_feedback_ok;
+
+  // A take-over from the backup lands in stopped with held_ == backup: if the saw is
+  // cutting, carry on cutting under closed loop; otherwise stop where we are.
+  if (state_ == CycleState::stopped && held_ == CycleState::backup) {
+    held_ = CycleState::idle;
+    if (in.cutting_current && in.speed_rpm > standstill) {
+      face_seen_ = true;
+      enter(CycleState::cut);
+    } else if (!still) {
+      enter(CycleState::stopping);
+    } else if (in.at_loading) {
+      log_loaded_ = false;
+      enter(CycleState::idle);
+    }
+  }
+
+  switch (state_) {
+    case CycleState::idle:
+    case CycleState::set_next_board:
+    case CycleState::stopped:
+      out.direction = Direction::none;
+      break;
+    case CycleState::approach: {
+      out.direction = Direction::forward;
+      // Plan to be down to entry feed 5 cm before the cam, so the entry starts at it,
+      // with the speed loop's lag planned in as on the return.
+      const float lag_m = control::abs(in.speed_rpm) * k1 * c.speed_loop_time_constant_s;
+      const float to_cam = entry_cam_m - c.cam_half_width_m - 0.05F - in.position_m - lag_m;
+      const float profile = approach_speed_rpm(to_cam, entry_rpm, accel_rpm_s, k1);
+      out.target_rpm = control::min(rpm_from_m_min(c.approach_feed_m_min, k1), profile);
+      if (in.at_entry) {
+        face_seen_ = false;
+        entry_start_m_ = in.position_m;
+        entry_travel_m_ = 0.0F;
+        enter(CycleState::entry);
+      }
+      break;
+    }
+    case CycleState::entry: {
+      out.direction = Direction::forward;
+      out.target_rpm = entry_rpm;
+      if (in.log_face && !face_seen_) {
+        face_seen_ = true;
+        face_position_m_ = in.position_m;
+      }
+      entry_travel_m_ = in.position_m - entry_start_m_;
+      out.face_missing = !face_seen_ && entry_travel_m_ > kFaceSearchM;
+      if (face_seen_) {
+        out.cut_position_m = in.position_m - face_position_m_ - c.face_beam_to_blade_m;
+        out.cutting = out.cut_position_m >= 0.0F;
+        out.entry_stalled = out.cut_position_m > c.entry_length_m + kEntryGiveUpM;
+        if (out.cut_position_m >= c.entry_length_m && in.estimator_ready) {
+          enter(CycleState::cut);
+        }
+      }
+      break;
+    }
+    case CycleState::cut:
+      out.direction = Direction::forward;
+      out.target_rpm = in.cut_feed_rpm;
+      out.braking = true;  // the feed backs off at the braking rate; the PID limits it
+      out.cutting = true;
+      out.cut_position_m = in.position_m - face_position_m_ - c.face_beam_to_blade_m;
+      if (in.tail || in.current_gone) {
+        ended_by_tail_ = in.tail;
+        tail_disagreement_ = !in.tail;
+        ++boards_;
+        enter(CycleState::tail_stop);
+      }
+      break;
+    case CycleState::tail_stop:
+      out.direction = Direction::forward;
+      out.target_rpm = 0.0F;
+      out.braking = true;
+      if (still) {
+        enter(CycleState::return_to_entry);
+      }
+      break;
+    case CycleState::return_to_entry:
+    case CycleState::return_to_loading: {
+      const bool to_entry = state_ == CycleState::return_to_entry;
+      const float cam_m = to_entry ? entry_cam_m : 0.0F;
+      const bool on_cam = to_entry ? in.at_entry : in.at_loading;
+      out.direction = Direction::reverse;
+      reaching_cam_ = reaching_cam_ || on_cam;
+      if (reaching_cam_) {
+        out.target_rpm = 0.0F;
+        if (still) {
+          if (to_entry) {
+            enter(CycleState::set_next_board);
+          } else {
+            log_loaded_ = false;
+            enter(CycleState::idle);
+          }
+        }
+      } else {
+        // The carriage trails its reference by the speed loop's lag T_N, so that much
+        // travel is planned in before the deceleration.
+        const float lag_m = control::abs(in.speed_rpm) * k1 * c.speed_loop_time_constant_s;
+        const float to_cam = in.position_m - (cam_m + c.cam_half_width_m) - lag_m;
+        const float profile = approach_speed_rpm(to_cam, creep_rpm, accel_rpm_s, k1);
+        out.target_rpm = -control::min(rpm_from_m_min(c.return_feed_m_min, k1), profile);
+      }
+      break;
+    }
+    case CycleState::hold:
+      out.direction =
+          (held_ == CycleState::return_to_entry || held_ == CycleState::return_to_loading)
+              ? Direction::reverse
+              : Direction::forward;
+      out.target_rpm = 0.0F;
+      out.cutting = held_ == CycleState::cut || held_ == CycleState::entry;
+      break;
+    case CycleState::stopping:
+      out.direction = in.speed_rpm < -standstill ? Direction::reverse : Direction::forward;
+      out.target_rpm = 0.0F;
+      if (still) {
+        enter(CycleState::stopped);
+        out.direction = Direction::none;
+      }
+      break;
+    case CycleState::backup:
+      out.computer_in_control = false;
+      break;
+    case CycleState::count_:
+      break;
+  }
+  return out;
+}
+
+}  // namespace firmware

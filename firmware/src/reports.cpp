@@ -1,0 +1,111 @@
+// What the operator link reports: status, faults, parameters, the production log and
+// the telemetry lines (formats in docs/protocol.md).
+#include "firmware/firmware.hpp"
+#include "firmware/parameter_table.hpp"
+#include "firmware/text.hpp"
+
+namespace firmware {
+namespace {
+
+void fault_names(TextWriter& w, std::uint32_t faults) {
+  if (faults == 0U) {
+    w.text("none");
+    return;
+  }
+  bool first = true;
+  for (int f = 0; f < kFaultCount; ++f) {
+    if ((faults & (1U << static_cast<unsigned>(f))) != 0U) {
+      if (!first) {
+        w.character(',');
+      }
+      w.text(kFaults[f].name);
+      first = false;
+    }
+  }
+}
+
+}  // namespace
+
+void Firmware::send_status() {
+  const TickWindow& s = bg_window_;
+  const Config& c = bg_config_;
+  float speed = 0.0F;
+  for (const TickSample& sample : s.samples) {
+    speed += sample.speed_rpm;
+  }
+  speed /= static_cast<float>(kTicksPerWindow);
+  char text[200];
+  TextWriter w(text, sizeof(text));
+  w.text("state=").text(name(s.state));
+  w.text(" computer=").integer(s.computer_in_control ? 1 : 0);
+  w.text(" position_m=").fixed(s.position_m, 3);
+  w.text(" feed_m_min=").fixed(m_min_from_rpm(speed, c.feed_per_rpm_m_s), 2);
+  w.text(" saw_current_a=").fixed(s.samples[kTicksPerWindow - 1].saw_current_a, 2);
+  w.text(" boards=").unsigned_integer(s.boards);
+  w.text(" faults=");
+  fault_names(w, s.faults);
+  reply_ok(w.data());
+}
+
+void Firmware::send_faults() {
+  char text[200];
+  TextWriter w(text, sizeof(text));
+  fault_names(w, bg_window_.faults);
+  reply_ok(w.data());
+}
+
+void Firmware::send_params() {
+  char text[120];
+  TextWriter head(text, sizeof(text));
+  head.text("count=").unsigned_integer(kParameterCount);
+  reply_ok(head.data());
+  for (const ParameterInfo& p : kParameters) {
+    TextWriter w(text, sizeof(text));
+    w.text(p.name).character('=').number(bg_config_.*p.field);
+    w.character(' ').text(p.unit).text(" [").number(p.minimum).text(", ").number(p.maximum);
+    w.character(']');
+    reply_ok(w.data());
+  }
+}
+
+void Firmware::send_log() {
+  char text[200];
+  TextWriter head(text, sizeof(text));
+  head.text("count=").unsigned_integer(production_log_.size());
+  reply_ok(head.data());
+  for (std::size_t i = 0; i < production_log_.size(); ++i) {
+    const BoardRecord& r = production_log_[i];
+    TextWriter w(text, sizeof(text));
+    w.text("board=").unsigned_integer(r.number);
+    w.text(" length_m=").fixed(r.length_m, 3);
+    w.text(" cut_time_s=").fixed(r.cut_time_s, 2);
+    w.text(" mean_feed_m_min=").fixed(r.mean_feed_m_min, 2);
+    w.text(" min_feed_m_min=").fixed(r.min_feed_m_min, 2);
+    w.text(" peak_current_a=").fixed(r.peak_current_a, 2);
+    w.text(" mean_current_a=").fixed(r.mean_current_a, 2);
+    w.text(" mean_kj=").fixed(r.mean_kj_a_per_rpm, 5);
+    w.text(" max_kj=").fixed(r.max_kj_a_per_rpm, 5);
+    w.text(" faults=");
+    fault_names(w, r.faults);
+    reply_ok(w.data());
+  }
+}
+
+// T time_ms state position_m feed_m_min current_a setpoint_a kj p0 p1 p2 faults_hex
+void Firmware::send_telemetry(const TelemetryRecord& r) {
+  char text[200];
+  TextWriter w(text, sizeof(text));
+  w.text("T ").integer(r.time_us / 1000).character(' ').text(name(r.state));
+  w.character(' ').fixed(r.position_m, 3);
+  w.character(' ').fixed(r.feed_m_min, 2);
+  w.character(' ').fixed(r.load_current_a, 2);
+  w.character(' ').fixed(r.setpoint_a, 2);
+  w.character(' ').fixed(r.kj_a_per_rpm, 5);
+  w.character(' ').fixed(r.p0, 3);
+  w.character(' ').fixed(r.p1, 3);
+  w.character(' ').fixed(r.p2, 3);
+  w.character(' ').hex(r.faults, 4);
+  send(w.data(), w.size());
+}
+
+}  // namespace firmware

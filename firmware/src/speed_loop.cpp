@@ -1,0 +1,311 @@
+// The 5 ms tick: inputs, fast protection, the carriage cycle, the direction interlock,
+// the speed ramp and PI, and every output. Runs at the highest priority.
+#include "control/numeric.hpp"
+#include "firmware/firmware.hpp"
+
+namespace firmware {
+
+struct Firmware::FastInputs {
+  std::int64_t now_us;
+  hal::Counts saw_counts;
+  hal::Counts tach_counts;
+  bool adc_ok;
+  float saw_current_a;
+  float speed_rpm;
+  float armature_current_a;
+  bool emergency_stop;
+  bool drive_ready;
+  bool at_loading;
+  bool at_entry;
+  bool log_face;
+  bool tail;
+  bool forward_limit;
+  bool reverse_limit;
+};
+
+namespace {
+
+constexpr float kDt = kSpeedPeriod.as_seconds();
+constexpr hal::Counts kRailHigh = 4095;
+
+bool active(hal::DigitalInput& input, bool if_unreadable) {
+  const auto r = input.state();
+  return r.ok() ? r.value == hal::State::active : if_unreadable;
+}
+
+std::uint32_t ticks_for(float seconds) {
+  const float ticks = seconds / kDt;
+  return ticks < 1.0F ? 1U : static_cast<std::uint32_t>(ticks + 0.5F);
+}
+
+}  // namespace
+
+void Firmware::read_inputs(FastInputs& in) {
+  in.now_us = io_.clock.now().since_boot().count_us();
+  const auto saw = io_.saw_current.read();
+  const auto tach = io_.tachometer.read();
+  const auto armature = io_.armature_current.read();
+  in.adc_ok = saw.ok() && tach.ok() && armature.ok();
+  in.saw_counts = saw.value;
+  in.tach_counts = tach.value;
+  in.saw_current_a = scaling_.saw_current.to_physical(saw.value);
+  in.speed_rpm = scaling_.tachometer.to_physical(tach.value);
+  in.armature_current_a = scaling_.armature_current.to_physical(armature.value);
+  // An unreadable safety input counts as tripped; an unreadable position sensor as off.
+  in.emergency_stop = active(io_.emergency_stop, true);
+  in.drive_ready = active(io_.drive_ready, false);
+  in.at_loading = active(io_.at_loading, false);
+  in.at_entry = active(io_.at_entry, false);
+  in.log_face = active(io_.log_face, false);
+  in.tail = active(io_.tail, false);
+  in.forward_limit = active(io_.forward_limit, true);
+  in.reverse_limit = active(io_.reverse_limit, true);
+}
+
+void Firmware::fast_checks(const FastInputs& in) {
+  const Config& c = fast_config_;
+  const bool computer = cycle_.state() != CycleState::backup;
+  if (in.emergency_stop) {
+    faults_.raise(Fault::emergency_stop);
+  }
+  if (drive_not_ready_.update(!in.drive_ready, 2)) {
+    faults_.raise(Fault::drive_not_ready);
+  }
+  if (in.forward_limit || in.reverse_limit) {
+    faults_.raise(Fault::travel_limit);
+  }
+  const float load_a = in.saw_current_a - c.no_load_current_a;
+  if (overcurrent_.update(load_a > c.current_setpoint_a + c.overcurrent_margin_a,
+                          ticks_for(c.overcurrent_time_s))) {
+    faults_.raise(Fault::overcurrent);
+  }
+  // Saw current: at a rail (open or shorted), below what a running saw draws, or frozen
+  // to the count while the saw is loaded (its noise alone moves it).
+  const bool saw_rail = in.saw_counts == 0 || in.saw_counts >= kRailHigh;
+  const bool saw_low = in.saw_current_a < 0.5F * c.no_load_current_a;
+  // Frozen: not one count of change while cutting and while the feed moved by more than
+  // 10 %, which a live load current cannot do.
+  const bool same_count = in.saw_counts == last_saw_counts_ && cycle_.state() == CycleState::cut;
+  if (!same_count) {
+    frozen_feed_min_rpm_ = in.speed_rpm;
+    frozen_feed_max_rpm_ = in.speed_rpm;
+  }
+  frozen_feed_min_rpm_ = control::min(frozen_feed_min_rpm_, in.speed_rpm);
+  frozen_feed_max_rpm_ = control::max(frozen_feed_max_rpm_, in.speed_rpm);
+  const bool saw_frozen =
+      same_count && frozen_feed_max_rpm_ - frozen_feed_min_rpm_ > 0.1F * frozen_feed_max_rpm_;
+  if (saw_rail_.update(saw_rail, 3) || saw_low_.update(saw_low, ticks_for(0.2F)) ||
+      saw_stuck_.update(saw_frozen, ticks_for(c.sensor_stuck_time_s)) || !in.adc_ok) {
+    faults_.raise(Fault::saw_current_sensor);
+  }
+  // Tachometer: at a rail, frozen while the drive pushes, no speed under a large current,
+  // or running against the engaged direction.
+  const bool tach_rail = in.tach_counts == 0 || in.tach_counts >= kRailHigh;
+  const bool pushing = control::abs(in.armature_current_a) > 0.25F * c.tach_lost_current_a;
+  const bool tach_frozen = in.tach_counts == last_tach_counts_ && pushing && computer;
+  const bool lost = control::abs(in.armature_current_a) > c.tach_lost_current_a &&
+                    control::abs(in.speed_rpm) < c.standstill_rpm && computer;
+  const Direction engaged = interlock_.engaged();
+  const float backwards_rpm = 20.0F;
+  const bool backwards = (engaged == Direction::forward && in.speed_rpm < -backwards_rpm) ||
+                         (engaged == Direction::reverse && in.speed_rpm > backwards_rpm);
+  if (tach_rail_.update(tach_rail, 3) ||
+      tach_stuck_.update(tach_frozen, ticks_for(c.sensor_stuck_time_s)) ||
+      tach_lost_.update(lost, ticks_for(c.tach_lost_time_s)) ||
+      tach_backwards_.update(backwards, ticks_for(0.1F))) {
+    faults_.raise(Fault::tachometer);
+  }
+  last_saw_counts_ = in.saw_counts;
+  last_tach_counts_ = in.tach_counts;
+
+  // Deadlines: this loop's own period, and the 40 ms loop answering in time.
+  if (last_tick_us_ >= 0 && in.now_us - last_tick_us_ > kSpeedPeriod.count_us() * 3 / 2) {
+    faults_.raise(Fault::loop_overrun);
+  }
+  last_tick_us_ = in.now_us;
+  const std::uint32_t load_seq = load_box_.sequence();
+  load_stale_ticks_ = load_seq == last_load_seq_ ? load_stale_ticks_ + 1U : 0U;
+  last_load_seq_ = load_seq;
+  if (load_stale_ticks_ > 2U * kTicksPerWindow) {
+    faults_.raise(Fault::loop_overrun);
+  }
+
+  // The causes the 5 ms loop watches itself, for the operator reset.
+  const std::uint32_t fast_mask = bit(Fault::emergency_stop) | bit(Fault::drive_not_ready) |
+                                  bit(Fault::travel_limit) | bit(Fault::overcurrent);
+  std::uint32_t present = 0;
+  present |= in.emergency_stop ? bit(Fault::emergency_stop) : 0U;
+  present |= !in.drive_ready ? bit(Fault::drive_not_ready) : 0U;
+  present |= (in.forward_limit || in.reverse_limit) ? bit(Fault::travel_limit) : 0U;
+  present |= load_a > c.current_setpoint_a + c.overcurrent_margin_a ? bit(Fault::overcurrent) : 0U;
+  faults_.set_causes(fast_mask, present);
+  // Sensor, overrun and slow faults: the cause is taken as gone once latched and
+  // reported; a reset then tests the sensor again over the next ticks.
+  const std::uint32_t transient_mask = bit(Fault::saw_current_sensor) | bit(Fault::tachometer) |
+                                       bit(Fault::loop_overrun) | bit(Fault::log_face_missing) |
+                                       bit(Fault::tail_sensor_disagree) |
+                                       bit(Fault::parameters_defaulted);
+  faults_.set_causes(transient_mask, 0U);
+}
+
+void Firmware::handle_commands(const FastInputs& in) {
+  CommandRequest request{};
+  while (commands_.pop(request)) {
+    CommandReply reply{request.id, CommandResult::accepted, 0};
+    if (request.command == CycleCommand::reset) {
+      reply.faults_remaining = faults_.reset();
+    } else {
+      const bool blocking = faults_.worst() > Reaction::warn;
+      reply.result = cycle_.command(request.command, blocking);
+      if (request.command == CycleCommand::to_computer && reply.result == CommandResult::accepted) {
+        interlock_.adopt(in.speed_rpm, fast_config_.standstill_rpm);
+      }
+    }
+    replies_.push(reply);
+  }
+}
+
+void Firmware::apply_outputs(const CycleOutputs& out, const FastInputs& in) {
+  const Config& c = fast_config_;
+  const float k1 = c.feed_per_rpm_m_s;
+  if (!out.computer_in_control) {
+    // The backup drives. Track it: the ramp sits on the measured speed and the PI on the
+    // measured armature current, so a take-over starts exactly where the backup is.
+    ramp_.set(in.speed_rpm);
+    filtered_reference_rpm_ = in.speed_rpm;
+    speed_pi_.initialise(in.armature_current_a, 0.0F);
+    interlock_.adopt(in.speed_rpm, c.standstill_rpm);
+    io_.computer_select.set_inactive();
+    io_.drive_forward.set_inactive();
+    io_.drive_reverse.set_inactive();
+    io_.drive_reference.write(scaling_.drive_reference.to_counts(0.0F));
+    return;
+  }
+  if (out.drive_off) {
+    interlock_.release();
+  }
+  const auto dirs = interlock_.update(out.drive_off ? Direction::none : out.direction, in.speed_rpm,
+                                      c.standstill_rpm, c.direction_dead_time_s, kDt);
+  // Speed target only in the engaged direction; otherwise brake towards standstill.
+  float target = out.target_rpm;
+  if ((target > 0.0F && !dirs.forward) || (target < 0.0F && !dirs.reverse)) {
+    target = 0.0F;
+  }
+  const float accel = c.acceleration_m_s2 / k1;
+  const float brake = (out.braking ? c.braking_m_s2 : c.acceleration_m_s2) / k1;
+  float reference = ramp_.step(target, accel, brake, kDt);
+  if (cycle_.state() == CycleState::entry) {
+    // The entry feed limit holds at every tick, not just on average.
+    const float cap = rpm_from_m_min(control::min(c.entry_feed_m_min, 8.0F), k1);
+    reference = control::min(reference, cap);
+    ramp_.set(reference);
+  }
+  // The prefilter 1/(tau s + 1) with tau = tau_n cancels the PI's zero, so the closed
+  // speed loop is the first-order lag the tuner's model assumes (docs/firmware.md).
+  const float tau = c.speed_reference_filter_s;
+  filtered_reference_rpm_ =
+      tau > 0.0F ? filtered_reference_rpm_ +
+                       (1.0F - control::exp(-kDt / tau)) * (reference - filtered_reference_rpm_)
+                 : reference;
+  float current_a = 0.0F;
+  if (dirs.forward || dirs.reverse) {
+    current_a = speed_pi_.step(filtered_reference_rpm_ - in.speed_rpm);
+    window_saturated_ = window_saturated_ || speed_pi_.at_limit();
+  } else {
+    ramp_.set(0.0F);
+    filtered_reference_rpm_ = 0.0F;
+    speed_pi_.initialise(0.0F, 0.0F);
+  }
+  io_.drive_reference.write(scaling_.drive_reference.to_counts(current_a));
+  io_.drive_forward.set_state(dirs.forward ? hal::State::active : hal::State::inactive);
+  io_.drive_reverse.set_state(dirs.reverse ? hal::State::active : hal::State::inactive);
+  io_.computer_select.set_active();
+}
+
+void Firmware::publish_sample(const FastInputs& in, const CycleOutputs& out) {
+  const int slot = static_cast<int>(ticks_ % kTicksPerWindow);
+  building_.samples[slot] = {in.saw_current_a, in.speed_rpm, in.armature_current_a};
+  if (slot != kTicksPerWindow - 1) {
+    return;
+  }
+  building_.number = ++window_number_;
+  building_.ticks = ticks_;
+  building_.time_us = in.now_us;
+  building_.state = cycle_.state();
+  building_.computer_in_control = out.computer_in_control;
+  building_.cutting = out.cutting;
+  building_.saturated = window_saturated_;
+  building_.position_m = odometry_.position_m();
+  building_.cut_position_m = out.cut_position_m;
+  building_.speed_reference_rpm = ramp_.value_rpm();
+  building_.faults = faults_.latched();
+  building_.boards = cycle_.boards_cut();
+  building_.last_end_by_tail = cycle_.last_end_by_tail_sensor();
+  window_box_.write(building_);
+  window_saturated_ = false;
+}
+
+void Firmware::speed_tick() {
+  if (config_box_.sequence() != fast_config_seq_) {
+    fast_config_seq_ = config_box_.sequence();
+    fast_config_ = config_box_.read();
+    const float output = speed_pi_.output();
+    speed_pi_ = control::IncrementalPi<float>(
+        {fast_config_.speed_pi_gain_a_per_rpm,
+         fast_config_.speed_pi_integral_time_s,
+         kDt,
+         {-fast_config_.armature_current_limit_a, fast_config_.armature_current_limit_a}});
+    speed_pi_.initialise(output, 0.0F);
+  }
+  FastInputs in{};
+  read_inputs(in);
+  fast_load_ = load_box_.read();
+  const Config& c = fast_config_;
+  odometry_.integrate(in.speed_rpm, c.feed_per_rpm_m_s, kDt);
+  odometry_.on_cam(in.at_loading, 0.0F, c.cam_half_width_m, in.speed_rpm, c.standstill_rpm);
+  odometry_.on_cam(in.at_entry, c.loading_to_entry_m, c.cam_half_width_m, in.speed_rpm,
+                   c.standstill_rpm);
+  fast_checks(in);
+  for (int f = 0; f < kFaultCount; ++f) {
+    if ((fast_load_.slow_causes & (1U << static_cast<unsigned>(f))) != 0U) {
+      faults_.raise(static_cast<Fault>(f));
+    }
+  }
+  const std::uint32_t slow_mask = bit(Fault::estimator_unhealthy) | bit(Fault::link_timeout);
+  faults_.set_causes(slow_mask, fast_load_.slow_causes);
+  handle_commands(in);
+
+  CycleInputs ci{};
+  ci.speed_rpm = in.speed_rpm;
+  ci.position_m = odometry_.position_m();
+  ci.at_loading = in.at_loading;
+  ci.at_entry = in.at_entry;
+  ci.log_face = in.log_face;
+  ci.tail = in.tail;
+  ci.cut_feed_rpm = fast_load_.feed_rpm;
+  ci.estimator_ready = fast_load_.estimator_ready;
+  ci.current_gone = fast_load_.current_gone;
+  ci.cutting_current = fast_load_.cutting_current;
+  ci.reaction = faults_.worst();
+  ci.drive_feedback_ok = !faults_.is_latched(Fault::tachometer) &&
+                         !faults_.is_latched(Fault::emergency_stop) &&
+                         !faults_.is_latched(Fault::drive_not_ready);
+  const CycleState before = cycle_.state();
+  const CycleOutputs out = cycle_.step(ci, c, kDt);
+  if (out.face_missing) {
+    faults_.raise(Fault::log_face_missing);
+  }
+  if (out.entry_stalled) {
+    faults_.raise(Fault::estimator_unhealthy);
+  }
+  if (before == CycleState::cut && cycle_.state() == CycleState::tail_stop &&
+      cycle_.tail_disagreement()) {
+    faults_.raise(Fault::tail_sensor_disagree);
+  }
+  apply_outputs(out, in);
+  io_.alarm.set_state(faults_.any() ? hal::State::active : hal::State::inactive);
+  publish_sample(in, out);
+  ++ticks_;
+}
+
+}  // namespace firmware

@@ -1,0 +1,204 @@
+#include "firmware/text.hpp"
+
+#include "control/numeric.hpp"
+
+namespace firmware {
+
+TextWriter& TextWriter::character(char c) {
+  if (size_ + 1 < capacity_) {  // one byte stays free for a terminating NUL
+    buffer_[size_++] = c;
+    buffer_[size_] = '\0';
+  } else {
+    overflowed_ = true;
+  }
+  return *this;
+}
+
+TextWriter& TextWriter::text(const char* s) {
+  while (*s != '\0') {
+    character(*s++);
+  }
+  return *this;
+}
+
+TextWriter& TextWriter::text(const char* s, std::size_t length) {
+  for (std::size_t i = 0; i < length; ++i) {
+    character(s[i]);
+  }
+  return *this;
+}
+
+TextWriter& TextWriter::unsigned_integer(std::uint64_t value) {
+  char digits[20];
+  int n = 0;
+  do {
+    digits[n++] = static_cast<char>('0' + value % 10U);
+    value /= 10U;
+  } while (value != 0U);
+  while (n > 0) {
+    character(digits[--n]);
+  }
+  return *this;
+}
+
+TextWriter& TextWriter::integer(std::int64_t value) {
+  if (value < 0) {
+    character('-');
+    // Two's complement: the magnitude of INT64_MIN still fits in uint64.
+    return unsigned_integer(~static_cast<std::uint64_t>(value) + 1U);
+  }
+  return unsigned_integer(static_cast<std::uint64_t>(value));
+}
+
+TextWriter& TextWriter::hex(std::uint32_t value, int digits) {
+  constexpr char kDigits[] = "0123456789abcdef";
+  for (int shift = 4 * (digits - 1); shift >= 0; shift -= 4) {
+    character(kDigits[(value >> static_cast<unsigned>(shift)) & 0xFU]);
+  }
+  return *this;
+}
+
+// Float arithmetic only (no soft-float doubles on the target): the integer part by
+// truncation, the fraction digit by digit, then rounding with carry.
+TextWriter& TextWriter::fixed(float value, int decimals) {
+  if (value != value) {
+    return text("nan");
+  }
+  if (!control::is_finite(value)) {
+    return text(value > 0.0F ? "inf" : "-inf");
+  }
+  if (value < 0.0F) {
+    character('-');
+    value = -value;
+  }
+  constexpr float kLargest = 1e15F;  // beyond this only the integer part means anything
+  if (value >= kLargest) {
+    return unsigned_integer(static_cast<std::uint64_t>(value));
+  }
+  std::uint64_t whole = static_cast<std::uint64_t>(value);
+  float fraction = value - static_cast<float>(whole);
+  std::uint64_t units = 0;
+  std::uint64_t scale = 1;
+  for (int i = 0; i < decimals; ++i) {
+    fraction *= 10.0F;
+    const auto digit = static_cast<std::uint64_t>(fraction);
+    fraction -= static_cast<float>(digit);
+    units = units * 10U + digit;
+    scale *= 10U;
+  }
+  if (fraction >= 0.5F) {
+    ++units;
+    if (units == scale) {
+      units = 0;
+      ++whole;
+    }
+  }
+  unsigned_integer(whole);
+  if (decimals > 0) {
+    character('.');
+    for (std::uint64_t place = scale / 10U; place > 0U; place /= 10U) {
+      character(static_cast<char>('0' + (units / place) % 10U));
+    }
+  }
+  return *this;
+}
+
+// About eight significant digits: fixed point from 0.01 up, scientific below.
+TextWriter& TextWriter::number(float value) {
+  const float magnitude = value < 0.0F ? -value : value;
+  if (value != value || !control::is_finite(value) || magnitude == 0.0F) {
+    return fixed(value, 1);
+  }
+  if (magnitude < 0.01F) {
+    int exponent = 0;
+    float mantissa = magnitude;
+    while (mantissa < 1.0F) {
+      mantissa *= 10.0F;
+      --exponent;
+    }
+    if (value < 0.0F) {
+      character('-');
+    }
+    fixed(mantissa, 7);
+    character('e');
+    return integer(exponent);
+  }
+  int integer_digits = 0;
+  for (float v = magnitude; v >= 1.0F && integer_digits < 12; v /= 10.0F) {
+    ++integer_digits;
+  }
+  const int decimals =
+      magnitude < 1.0F ? (magnitude < 0.1F ? 9 : 8) : control::max(0, 8 - integer_digits);
+  return fixed(value, decimals);
+}
+
+bool parse_float(const char* text, std::size_t length, float& out) {
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < length && (text[i] == '+' || text[i] == '-')) {
+    negative = text[i] == '-';
+    ++i;
+  }
+  std::uint64_t mantissa = 0;
+  int digits = 0;
+  int fraction_digits = 0;
+  for (; i < length && text[i] >= '0' && text[i] <= '9'; ++i, ++digits) {
+    mantissa = mantissa * 10U + static_cast<std::uint64_t>(text[i] - '0');
+  }
+  if (i < length && text[i] == '.') {
+    for (++i; i < length && text[i] >= '0' && text[i] <= '9'; ++i, ++digits, ++fraction_digits) {
+      mantissa = mantissa * 10U + static_cast<std::uint64_t>(text[i] - '0');
+    }
+  }
+  constexpr int kMaxDigits = 18;  // still exact in 64 bits
+  if (digits == 0 || digits > kMaxDigits) {
+    return false;
+  }
+  int exponent = 0;
+  if (i < length && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    bool exponent_negative = false;
+    if (i < length && (text[i] == '+' || text[i] == '-')) {
+      exponent_negative = text[i] == '-';
+      ++i;
+    }
+    int exponent_digits = 0;
+    for (; i < length && text[i] >= '0' && text[i] <= '9'; ++i, ++exponent_digits) {
+      if (exponent_digits < 3) {
+        exponent = exponent * 10 + (text[i] - '0');
+      }
+    }
+    if (exponent_digits == 0 || exponent_digits > 3) {
+      return false;
+    }
+    exponent = exponent_negative ? -exponent : exponent;
+  }
+  if (i != length) {
+    return false;
+  }
+  exponent -= fraction_digits;
+  if (mantissa == 0U) {
+    out = negative ? -0.0F : 0.0F;
+    return true;
+  }
+  // Range check on the decimal exponent before any arithmetic, so nothing overflows.
+  // The value is below 10^(digits + exponent); float reaches 3.4e38.
+  const int magnitude = exponent + digits;
+  if (magnitude > 38 || magnitude < -45) {
+    return false;
+  }
+  float value = static_cast<float>(mantissa);
+  for (; exponent > 0; --exponent) {
+    value *= 10.0F;
+  }
+  for (; exponent < 0; ++exponent) {
+    value /= 10.0F;
+  }
+  if (!control::is_finite(value)) {
+    return false;
+  }
+  out = negative ? -value : value;
+  return true;
+}
+
+}  // namespace firmware
