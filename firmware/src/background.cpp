@@ -131,6 +131,10 @@ void Firmware::background() {
   if (window_box_.read(snapshot, window_sequence)) {
     bg_window_ = snapshot;
   }
+  FastStatus status{};
+  if (status_box_.read(status, window_sequence)) {
+    bg_status_ = status;
+  }
   CommandReply reply{};
   while (replies_.pop(reply)) {
     handle_reply(reply);

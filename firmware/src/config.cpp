@@ -25,7 +25,8 @@ ConfigCheck validate(const Config& c) {
   }
   if (c.min_cut_feed_m_min >= c.max_cut_feed_m_min || c.entry_feed_m_min > c.max_cut_feed_m_min ||
       c.creep_feed_m_min > c.approach_feed_m_min || c.creep_feed_m_min > c.return_feed_m_min ||
-      c.monitor_feed_m_min > c.max_cut_feed_m_min) {
+      c.monitor_feed_m_min > c.max_cut_feed_m_min ||
+      c.entry_feed_m_min <= c.excitation_min_feed_m_min) {  // or the entry cannot identify
     return {ConfigError::inconsistent_feeds, -1};
   }
   if (!(c.kj_min_a_per_rpm < c.kj_initial_a_per_rpm &&

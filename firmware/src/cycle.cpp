@@ -170,10 +170,13 @@ CycleOutputs CarriageCycle::step(const CycleInputs& in, const Config& c, float d
       break;
     case CycleState::approach: {
       out.direction = Direction::forward;
-      // Plan to be down to entry feed 5 cm before the cam, so the entry starts at it,
-      // with the speed loop's lag planned in as on the return.
+      // Plan to be down to entry feed 10 cm before the cam, with the speed loop's lag
+      // planned in as on the return: the carriage trails a decelerating reference by
+      // a T_N and needs about 4 T_N more to settle, so it arrives at the cam at the
+      // entry feed, not above it.
+      constexpr float kSettleM = 0.10F;
       const float lag_m = control::abs(in.speed_rpm) * k1 * c.speed_loop_time_constant_s;
-      const float to_cam = entry_cam_m - c.cam_half_width_m - 0.05F - in.position_m - lag_m;
+      const float to_cam = entry_cam_m - c.cam_half_width_m - kSettleM - in.position_m - lag_m;
       const float profile = approach_speed_rpm(to_cam, entry_rpm, accel_rpm_s, k1);
       out.target_rpm = control::min(rpm_from_m_min(c.approach_feed_m_min, k1), profile);
       if (in.at_entry) {

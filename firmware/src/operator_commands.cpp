@@ -152,7 +152,7 @@ void Firmware::handle_set(const char* name, std::size_t name_length, const char*
 }
 
 void Firmware::handle_line(const char* line, std::size_t length) {
-  Token t[4];
+  Token t[3];
   bool extra = false;
   const std::size_t n = tokenize(line, length, t, extra);
   if (n == 0) {
@@ -216,7 +216,7 @@ void Firmware::handle_line(const char* line, std::size_t length) {
       reply_ok(on ? "remote on" : "remote off");
     }
   } else if (is(t[0], "SAVE") && n == 1) {
-    if (!at_rest(bg_window_.state)) {
+    if (!at_rest(bg_status_.state)) {
       reply_error(kErrWrongState, "save only with the carriage at rest");
       return;
     }

@@ -27,20 +27,15 @@ void fault_names(TextWriter& w, std::uint32_t faults) {
 }  // namespace
 
 void Firmware::send_status() {
-  const TickWindow& s = bg_window_;
+  const FastStatus& s = bg_status_;
   const Config& c = bg_config_;
-  float speed = 0.0F;
-  for (const TickSample& sample : s.samples) {
-    speed += sample.speed_rpm;
-  }
-  speed /= static_cast<float>(kTicksPerWindow);
   char text[200];
   TextWriter w(text, sizeof(text));
   w.text("state=").text(name(s.state));
   w.text(" computer=").integer(s.computer_in_control ? 1 : 0);
   w.text(" position_m=").fixed(s.position_m, 3);
-  w.text(" feed_m_min=").fixed(m_min_from_rpm(speed, c.feed_per_rpm_m_s), 2);
-  w.text(" saw_current_a=").fixed(s.samples[kTicksPerWindow - 1].saw_current_a, 2);
+  w.text(" feed_m_min=").fixed(m_min_from_rpm(s.speed_rpm, c.feed_per_rpm_m_s), 2);
+  w.text(" saw_current_a=").fixed(s.saw_current_a, 2);
   w.text(" boards=").unsigned_integer(s.boards);
   w.text(" faults=");
   fault_names(w, s.faults);
@@ -50,7 +45,7 @@ void Firmware::send_status() {
 void Firmware::send_faults() {
   char text[200];
   TextWriter w(text, sizeof(text));
-  fault_names(w, bg_window_.faults);
+  fault_names(w, bg_status_.faults);
   reply_ok(w.data());
 }
 

@@ -305,6 +305,8 @@ void Firmware::speed_tick() {
   apply_outputs(out, in);
   io_.alarm.set_state(faults_.any() ? hal::State::active : hal::State::inactive);
   publish_sample(in, out);
+  status_box_.write({cycle_.state(), out.computer_in_control, odometry_.position_m(), in.speed_rpm,
+                     in.saw_current_a, faults_.latched(), cycle_.boards_cut()});
   ++ticks_;
 }
 

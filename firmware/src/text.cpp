@@ -107,7 +107,7 @@ TextWriter& TextWriter::fixed(float value, int decimals) {
 TextWriter& TextWriter::number(float value) {
   const float magnitude = value < 0.0F ? -value : value;
   if (value != value || !control::is_finite(value) || magnitude == 0.0F) {
-    return fixed(value, 1);
+    return fixed(value, 0);
   }
   if (magnitude < 0.01F) {
     int exponent = 0;
@@ -129,7 +129,23 @@ TextWriter& TextWriter::number(float value) {
   }
   const int decimals =
       magnitude < 1.0F ? (magnitude < 0.1F ? 9 : 8) : control::max(0, 8 - integer_digits);
-  return fixed(value, decimals);
+  const std::size_t start = size_;
+  fixed(value, decimals);
+  // Trailing zeros say nothing: 17.900000 is written 17.9, and 16.000 as 16.
+  bool has_point = false;
+  for (std::size_t i = start; i < size_; ++i) {
+    has_point = has_point || buffer_[i] == '.';
+  }
+  while (has_point && !overflowed_ && size_ > start && buffer_[size_ - 1] == '0') {
+    --size_;
+  }
+  if (has_point && !overflowed_ && size_ > start && buffer_[size_ - 1] == '.') {
+    --size_;
+  }
+  if (capacity_ > 0) {
+    buffer_[size_] = '\0';
+  }
+  return *this;
 }
 
 bool parse_float(const char* text, std::size_t length, float& out) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,11 +32,25 @@ class SimFirmware {
  public:
   explicit SimFirmware(const plant_sim::Scenario& scenario,
                        const plant_sim::PlantConfig& plant = {})
-      : board_(scenario, plant), firmware_(io(), sim_scaling(), log_) {}
+      : board_(scenario, plant) {
+    firmware_ = std::make_unique<firmware::Firmware>(io(), sim_scaling(), log_);
+  }
+
+  // A restart of the controller: the outputs drop to their reset levels and a fresh
+  // firmware boots, while the plant, the parameter store and the production log (which
+  // lives outside the firmware object) carry on.
+  void restart() {
+    board_.speed_loop_timer().stop();
+    board_.load_loop_timer().stop();
+    board_.reset_outputs();
+    firmware_.reset();
+    firmware_ = std::make_unique<firmware::Firmware>(io(), sim_scaling(), log_);
+    boot();
+  }
 
   // Boots the firmware (parameters, tuner, timers) and lets it settle for 100 ms.
   void boot() {
-    ASSERT_EQ(firmware_.start(), hal::Status::ok);
+    ASSERT_EQ(firmware_->start(), hal::Status::ok);
     run_for_ms(100);
   }
 
@@ -85,10 +100,12 @@ class SimFirmware {
 
   board::sim::SimBoard& board() { return board_; }
   plant_sim::Sawmill& plant() { return board_.plant(); }
-  firmware::Firmware& firmware() { return firmware_; }
+  firmware::Firmware& firmware() { return *firmware_; }
+  const firmware::Firmware& firmware() const { return *firmware_; }
+  const board::sim::SimBoard& board() const { return board_; }
   firmware::ProductionLog& production_log() { return log_; }
-  const firmware::TickWindow& window() const { return firmware_.last_window(); }
-  firmware::CycleState state() const { return firmware_.last_window().state; }
+  const firmware::TickWindow& window() const { return firmware_->last_window(); }
+  firmware::CycleState state() const { return firmware_->status().state; }
   // Per-millisecond hook, for tests that watch every step (interlock, entry feed).
   void on_step(std::function<void()> hook) { hook_ = std::move(hook); }
 
@@ -107,7 +124,7 @@ class SimFirmware {
 
   void step_1ms() {
     board_.advance(hal::Duration::milliseconds(1));
-    firmware_.background();
+    firmware_->background();
     for (std::uint8_t byte : board_.operator_link().take_output()) {
       if (byte == '\n') {
         if (partial_.rfind("T ", 0) == 0) {
@@ -126,7 +143,7 @@ class SimFirmware {
 
   board::sim::SimBoard board_;
   firmware::ProductionLog log_;
-  firmware::Firmware firmware_;
+  std::unique_ptr<firmware::Firmware> firmware_;
   std::vector<std::string> lines_;
   std::vector<std::string> telemetry_;
   std::string partial_;

@@ -54,6 +54,7 @@ class Firmware {
 
   // Read-only views for tests and the bench (the background context's copies).
   const TickWindow& last_window() const { return bg_window_; }
+  const FastStatus& status() const { return bg_status_; }
   StoreOutcome boot_store_outcome() const { return boot_store_; }
   const Config& staged_config() const { return bg_config_; }
   std::uint32_t telemetry_dropped() const { return bg_telemetry_dropped_; }
@@ -160,12 +161,14 @@ class Firmware {
   bool telemetry_on_ = false;
   std::uint32_t bg_telemetry_dropped_ = 0;
   TickWindow bg_window_{};
+  FastStatus bg_status_{};
   char tx_[2048] = {};
   std::size_t tx_size_ = 0;
 
   // --- shared, one writer and one reader each ------------------------------------
   DoubleBuffer<Config> config_box_;                // background -> 5 ms and 40 ms
   SeqLock<TickWindow> window_box_;                 // 5 ms -> 40 ms and background
+  SeqLock<FastStatus> status_box_;                 // 5 ms -> background, every tick
   DoubleBuffer<LoadOutput> load_box_;              // 40 ms -> 5 ms
   SpscQueue<CommandRequest, 8> commands_;          // background -> 5 ms
   SpscQueue<CommandReply, 8> replies_;             // 5 ms -> background

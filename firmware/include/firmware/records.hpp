@@ -33,6 +33,17 @@ struct TickWindow {
   bool last_end_by_tail;  // the last cut ended on the tail sensor (not the current)
 };
 
+// The 5 ms loop's state as of its last tick, for the operator link.
+struct FastStatus {
+  CycleState state;
+  bool computer_in_control;
+  float position_m;
+  float speed_rpm;
+  float saw_current_a;
+  std::uint32_t faults;
+  std::uint32_t boards;
+};
+
 // The 40 ms loop's answer to the 5 ms loop.
 struct LoadOutput {
   float feed_rpm;

@@ -57,6 +57,8 @@ class SimBoard {
   SimAnalogInput& armature_current_fake() { return armature_current_; }
   SimDigitalInput& tail_fake() { return tail_; }
   SimDigitalInput& log_face_fake() { return log_face_; }
+  SimDigitalInput& forward_limit_fake() { return forward_limit_; }
+  SimDigitalInput& at_entry_fake() { return at_entry_; }
 
   plant_sim::Sawmill& plant() { return plant_; }
   const OutputEventLog& output_events() const { return events_; }

@@ -1,0 +1,264 @@
+// One test per supervisor fault, in the states where it can occur: the reaction at the
+// outputs, and its latency against the budget of firmware/faults.hpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "board/sim/board.hpp"
+#include "firmware/faults.hpp"
+#include "sim_firmware.hpp"
+
+namespace {
+
+using firmware::CycleState;
+using firmware::Fault;
+
+constexpr double kPeriodMs = 5.0;
+
+double ms(float seconds) {
+  return static_cast<double>(seconds) * 1000.0;
+}
+
+// The fixture over any GoogleTest base, so the parameterised suite can derive from
+// TestWithParam directly (single inheritance, as GoogleTest expects).
+template <typename Base>
+class FaultFixture : public Base {
+ protected:
+  void SetUp() override {
+    sim_.boot();
+    ASSERT_EQ(sim_.command("COMPUTER"), "OK");
+    sim_.run_for_ms(50);
+    ASSERT_EQ(sim_.command("LOADED"), "OK");
+  }
+
+  // Starts a cycle and runs until `state` (and, for the cut, a metre into the log).
+  void run_to(CycleState state) {
+    ASSERT_EQ(sim_.command("START"), "OK");
+    ASSERT_TRUE(sim_.run_until(
+        [&] {
+          return sim_.state() == state &&
+                 (state != CycleState::cut || sim_.plant().truth().cut_position_m > 1.0);
+        },
+        60.0))
+        << "never reached " << firmware::name(state);
+  }
+
+  bool drive_released() const {
+    const auto c = sim_.board().plant_commands();
+    return !c.drive_forward && !c.drive_reverse;
+  }
+  bool latched(Fault f) const { return (sim_.firmware().status().faults & firmware::bit(f)) != 0U; }
+
+  // Milliseconds until `reaction` holds, at most `limit_ms`; -1 if it never does.
+  int ms_until(const std::function<bool()>& reaction, int limit_ms) {
+    for (int ms = 0; ms <= limit_ms; ++ms) {
+      if (reaction()) {
+        return ms;
+      }
+      sim_.run_for_ms(1);
+    }
+    return -1;
+  }
+  static double budget_ms(Fault f, double extra_ms = 0.0) {
+    return firmware::info(f).latency_periods * kPeriodMs + kPeriodMs + extra_ms;
+  }
+
+  saw::test::SimFirmware sim_{saw::test::paper_scenario()};
+};
+
+using Faults = FaultFixture<testing::Test>;
+class EmergencyStopInEveryState : public FaultFixture<testing::TestWithParam<CycleState>> {};
+
+TEST_P(EmergencyStopInEveryState, DropsTheDriveWithinOnePeriodAndStops) {
+  if (this->GetParam() != CycleState::idle) {
+    run_to(this->GetParam());
+  }
+  sim_.plant().console().emergency_stop = true;
+  const int took =
+      ms_until([&] { return drive_released() && latched(Fault::emergency_stop); }, 100);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, budget_ms(Fault::emergency_stop));
+  EXPECT_TRUE(sim_.board().plant_commands().alarm);
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
+  EXPECT_EQ(sim_.plant().truth().speed_rpm, 0.0);
+  EXPECT_EQ(sim_.plant().drive().end_stop_hits(), 0);
+  // Cleared only by an operator reset once the cause is gone.
+  EXPECT_EQ(sim_.command("RESET"), "ERR 11 faults remain: emergency_stop drive_not_ready");
+  sim_.plant().console().emergency_stop = false;
+  sim_.run_for_ms(20);
+  EXPECT_EQ(sim_.command("RESET"), "OK");
+  sim_.run_for_ms(20);
+  EXPECT_FALSE(sim_.board().plant_commands().alarm);
+}
+
+INSTANTIATE_TEST_SUITE_P(States, EmergencyStopInEveryState,
+                         testing::Values(CycleState::idle, CycleState::approach, CycleState::entry,
+                                         CycleState::cut, CycleState::return_to_entry),
+                         [](const testing::TestParamInfo<CycleState>& param_info) {
+                           return std::string(firmware::name(param_info.param));
+                         });
+
+TEST_F(Faults, LossOfDriveReadyInTheCutDropsTheDrive) {
+  run_to(CycleState::cut);
+  sim_.plant().drive().set_faulted(true);
+  const int took =
+      ms_until([&] { return drive_released() && latched(Fault::drive_not_ready); }, 100);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, budget_ms(Fault::drive_not_ready));
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
+}
+
+TEST_F(Faults, OvercurrentTripsAfterItsTimeAndBrakesToStandstill) {
+  run_to(CycleState::cut);
+  // The saw current reads 12 A above the truth: a hard knot the loop cannot see coming.
+  sim_.board().saw_current_fake().set_fault([](double a) { return a + 12.0; });
+  const double trip_ms = ms(firmware::Config{}.overcurrent_time_s);
+  const int took = ms_until([&] { return latched(Fault::overcurrent); }, 1000);
+  ASSERT_GE(took, 0);
+  EXPECT_GE(took, trip_ms - kPeriodMs);                      // not before its time ...
+  EXPECT_LE(took, trip_ms + budget_ms(Fault::overcurrent));  // ... nor later than its budget
+  // Immediate stop with the drive still engaged, braking at the braking rate.
+  const double speed = sim_.plant().truth().speed_rpm;
+  sim_.run_for_ms(100);
+  EXPECT_LT(sim_.plant().truth().speed_rpm, speed - 100.0);
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
+}
+
+TEST_F(Faults, SawCurrentSensorOpenHandsOverToTheBackup) {
+  run_to(CycleState::cut);
+  sim_.board().saw_current_fake().set_fault([](double) { return 0.0; });  // open: 0 counts
+  const int took = ms_until([&] { return !sim_.board().plant_commands().computer_selected; }, 500);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, budget_ms(Fault::saw_current_sensor));
+  EXPECT_TRUE(latched(Fault::saw_current_sensor));
+  sim_.run_for_ms(50);
+  EXPECT_EQ(sim_.state(), CycleState::backup);
+}
+
+TEST_F(Faults, SawCurrentSensorReadingBelowNoLoadIsImplausible) {
+  run_to(CycleState::cut);
+  sim_.board().saw_current_fake().set_fault([](double) { return 5.0; });  // < I0 / 2
+  const int took = ms_until([&] { return latched(Fault::saw_current_sensor); }, 1000);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, 200.0 + budget_ms(Fault::saw_current_sensor));
+}
+
+TEST_F(Faults, SawCurrentSensorStuckWhileTheFeedMovesIsDetected) {
+  run_to(CycleState::cut);
+  const double stuck = sim_.plant().measured(plant_sim::AnalogSignal::saw_current) - 6.0;
+  sim_.board().saw_current_fake().set_fault([stuck](double) { return stuck; });
+  // Reading low, the loop raises the feed: a live current would follow, this one cannot.
+  const int took = ms_until([&] { return latched(Fault::saw_current_sensor); }, 4000);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, ms(firmware::Config{}.sensor_stuck_time_s) + 1000.0);
+}
+
+TEST_F(Faults, LostTachometerDropsTheDrive) {
+  run_to(CycleState::cut);
+  sim_.board().tachometer_fake().set_fault([](double) { return 0.0; });  // reads standstill
+  const int took = ms_until([&] { return latched(Fault::tachometer); }, 2000);
+  ASSERT_GE(took, 0);
+  // The PI drives the current up at once; the lost-tachometer time runs from there.
+  EXPECT_LE(took, ms(firmware::Config{}.tach_lost_time_s) + 100.0 + budget_ms(Fault::tachometer));
+  sim_.run_for_ms(10);
+  EXPECT_TRUE(drive_released());  // without speed feedback the drive goes off at once
+}
+
+TEST_F(Faults, ShortedTachometerAtTheRailIsCaughtInThreePeriods) {
+  run_to(CycleState::approach);
+  sim_.board().tachometer_fake().set_fault([](double) { return 5000.0; });  // full scale
+  const int took = ms_until([&] { return latched(Fault::tachometer); }, 200);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, 3 * kPeriodMs + budget_ms(Fault::tachometer));
+}
+
+TEST_F(Faults, EstimatorThatCannotStartInTheEntryHandsOverToTheBackup) {
+  run_to(CycleState::entry);
+  // Below the no-load current: every start is a negative gain and is rejected.
+  sim_.board().saw_current_fake().set_fault([](double) { return 12.0; });
+  ASSERT_TRUE(sim_.run_until([&] { return latched(Fault::estimator_unhealthy); }, 20.0));
+  sim_.run_for_ms(static_cast<int>(budget_ms(Fault::estimator_unhealthy)));
+  EXPECT_FALSE(sim_.board().plant_commands().computer_selected);
+  EXPECT_LT(sim_.plant().truth().cut_position_m, 1.5);  // within 1 m of entry, plus the entry
+}
+
+TEST_F(Faults, AStalledLoadLoopIsAMissedDeadlineAndStarvesTheWatchdog) {
+  run_to(CycleState::cut);
+  sim_.board().load_loop_timer().stop();
+  const int took = ms_until([&] { return !sim_.board().plant_commands().computer_selected; }, 500);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, (2 * firmware::kTicksPerWindow + 2) * kPeriodMs);
+  sim_.run_for_ms(200);
+  EXPECT_GT(sim_.board().watchdog().missed_services(), 0U);
+}
+
+TEST_F(Faults, ALateSpeedTickIsAnOverrun) {
+  run_to(CycleState::approach);
+  sim_.board().speed_loop_timer().stop();
+  sim_.run_for_ms(12);  // more than 1.5 periods without the 5 ms tick
+  sim_.board().speed_loop_timer().start(
+      firmware::kSpeedPeriod,
+      {[](void* f) { static_cast<firmware::Firmware*>(f)->speed_tick(); }, &sim_.firmware()});
+  const int took = ms_until([&] { return latched(Fault::loop_overrun); }, 50);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, budget_ms(Fault::loop_overrun));
+}
+
+TEST_F(Faults, RemoteControlWithoutCommandsTimesOutAndStops) {
+  ASSERT_EQ(sim_.command("REMOTE ON"), "OK remote on");
+  run_to(CycleState::approach);
+  const double timeout_ms = ms(firmware::Config{}.link_timeout_s);
+  const int took = ms_until([&] { return latched(Fault::link_timeout); }, 5000);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, timeout_ms + budget_ms(Fault::link_timeout));
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
+}
+
+TEST_F(Faults, RemoteControlWithCommandsKeepsGoing) {
+  ASSERT_EQ(sim_.command("REMOTE ON"), "OK remote on");
+  run_to(CycleState::approach);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(sim_.command("PING"), "OK pong");
+    sim_.run_for_ms(1000);
+  }
+  EXPECT_FALSE(latched(Fault::link_timeout));
+}
+
+TEST_F(Faults, ATravelLimitIsAnImmediateStop) {
+  run_to(CycleState::approach);
+  sim_.board().forward_limit_fake().set_fault([](bool) { return true; });
+  const int took = ms_until([&] { return latched(Fault::travel_limit); }, 50);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, budget_ms(Fault::travel_limit));
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
+}
+
+TEST_F(Faults, NoLogFaceAtTheBladeStopsTheEntry) {
+  sim_.board().log_face_fake().set_fault([](bool) { return false; });
+  run_to(CycleState::entry);
+  ASSERT_TRUE(sim_.run_until([&] { return latched(Fault::log_face_missing); }, 20.0));
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
+  // It stopped within the face search distance of the entry cam, short of the log's end.
+  EXPECT_LT(sim_.plant().truth().cut_position_m, 0.7);
+}
+
+TEST_F(Faults, ATailSensorThatNeverFiresIsCoveredByTheCurrent) {
+  sim_.board().tail_fake().set_fault([](bool) { return false; });
+  run_to(CycleState::cut);
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::tail_stop; }, 30.0));
+  EXPECT_TRUE(latched(Fault::tail_sensor_disagree));  // a warning: the cycle goes on
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::set_next_board; }, 30.0));
+  // The current told the end of the log: the carriage stopped shortly past it.
+  EXPECT_LT(sim_.plant().truth().cut_position_m, 4.0 + 0.5);
+}
+
+TEST(FaultsAtBoot, ACorruptStoreBootsOnDefaultsAndReportsIt) {
+  saw::test::SimFirmware sim(saw::test::paper_scenario());
+  sim.board().parameter_store().image()[5] = 0x00;  // neither erased nor a valid copy
+  sim.boot();
+  EXPECT_EQ(sim.firmware().boot_store_outcome(), firmware::StoreOutcome::corrupt);
+  EXPECT_EQ(sim.command("FAULTS"), "OK parameters_defaulted");
+  EXPECT_EQ(sim.command("GET current_setpoint_a"), "OK current_setpoint_a=17.9 A");
+}
+
+}  // namespace

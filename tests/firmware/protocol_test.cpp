@@ -1,0 +1,195 @@
+// The operator link: every command, and every class of bad input (docs/protocol.md).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "firmware/parameter_table.hpp"
+#include "sim_firmware.hpp"
+
+namespace {
+
+using firmware::CycleState;
+
+class Protocol : public testing::Test {
+ protected:
+  void SetUp() override { sim_.boot(); }
+  saw::test::SimFirmware sim_{saw::test::paper_scenario()};
+};
+
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
+
+TEST_F(Protocol, InformationCommands) {
+  EXPECT_EQ(sim_.command("VERSION"), std::string("OK ") + firmware::kVersion);
+  EXPECT_EQ(sim_.command("version"), std::string("OK ") + firmware::kVersion);  // any case
+  EXPECT_EQ(sim_.command("PING"), "OK pong");
+  const std::string status = sim_.command("STATUS");
+  EXPECT_TRUE(starts_with(status, "OK state=backup computer=0 position_m=")) << status;
+  EXPECT_NE(status.find("faults=none"), std::string::npos) << status;
+  EXPECT_EQ(sim_.command("FAULTS"), "OK none");
+  EXPECT_EQ(sim_.command("LOG"), "OK count=0");
+}
+
+TEST_F(Protocol, GetSetAndTheirErrors) {
+  EXPECT_EQ(sim_.command("GET current_setpoint_a"), "OK current_setpoint_a=17.9 A");
+  EXPECT_EQ(sim_.command("SET current_setpoint_a 16.5"), "OK current_setpoint_a=16.5");
+  EXPECT_EQ(sim_.command("GET current_setpoint_a"), "OK current_setpoint_a=16.5 A");
+  EXPECT_EQ(sim_.command("SET current_setpoint_a 99"),
+            "ERR 3 out of range: current_setpoint_a in [1, 60]");
+  EXPECT_EQ(sim_.command("GET current_setpoint_a"), "OK current_setpoint_a=16.5 A");  // kept
+  EXPECT_EQ(sim_.command("SET current_setpoint_a 1x"), "ERR 2 bad number");
+  EXPECT_EQ(sim_.command("SET current_setpoint_a nan"), "ERR 2 bad number");
+  EXPECT_EQ(sim_.command("SET entry_feed_m_min 9"),
+            "ERR 3 out of range: entry_feed_m_min in [1, 8]");
+  EXPECT_EQ(sim_.command("SET entry_samples 8.5"),
+            "ERR 3 not a whole number: entry_samples in [1, 64]");
+  EXPECT_EQ(sim_.command("SET min_cut_feed_m_min 30"), "OK min_cut_feed_m_min=30");
+  EXPECT_EQ(sim_.command("SET max_cut_feed_m_min 20"), "ERR 13 inconsistent with the other feeds");
+  EXPECT_EQ(sim_.command("SET kj_min_a_per_rpm 0.05"),
+            "ERR 13 inconsistent with kj_min < kj_initial < kj_max");
+  EXPECT_EQ(sim_.command("SET no_such_thing 1"), "ERR 8 unknown parameter");
+  EXPECT_EQ(sim_.command("GET no_such_thing"), "ERR 8 unknown parameter");
+  EXPECT_EQ(sim_.command("SET current_setpoint_a"), "ERR 6 wrong number of arguments");
+  EXPECT_EQ(sim_.command("GET"), "ERR 6 wrong number of arguments");
+}
+
+TEST_F(Protocol, ATuningParameterRebuildsTheTuner) {
+  EXPECT_EQ(sim_.command("SET control_weight 0.8"), "OK control_weight=0.8");
+  EXPECT_EQ(sim_.command("SET horizon_samples 60"), "OK horizon_samples=60");
+  EXPECT_EQ(sim_.command("GET horizon_samples"), "OK horizon_samples=60 ticks");
+}
+
+TEST_F(Protocol, ParamsListsEveryParameterWithUnitAndLimits) {
+  EXPECT_EQ(sim_.command("PARAMS"), "OK count=" + std::to_string(firmware::kParameterCount));
+  sim_.run_for_ms(5);
+  const auto lines = sim_.take_lines();
+  ASSERT_EQ(lines.size(), firmware::kParameterCount);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    EXPECT_TRUE(starts_with(lines[i], std::string("OK ") + firmware::kParameters[i].name + "="))
+        << lines[i];
+    EXPECT_NE(lines[i].find(" ["), std::string::npos);
+  }
+}
+
+TEST_F(Protocol, SaveDefaultsAndReloadAfterARestart) {
+  EXPECT_EQ(sim_.command("SET current_setpoint_a 15"), "OK current_setpoint_a=15");
+  EXPECT_EQ(sim_.command("SAVE"), "OK saved sequence=1");
+  EXPECT_EQ(sim_.command("DEFAULTS"), "OK defaults");
+  EXPECT_EQ(sim_.command("GET current_setpoint_a"), "OK current_setpoint_a=17.9 A");
+  sim_.restart();
+  EXPECT_EQ(sim_.firmware().boot_store_outcome(), firmware::StoreOutcome::loaded);
+  EXPECT_EQ(sim_.command("GET current_setpoint_a"), "OK current_setpoint_a=15 A");
+}
+
+TEST_F(Protocol, CycleCommandsAnswerForTheirState) {
+  // In the backup state nothing but a take-over (and stop, hold, reset) makes sense.
+  EXPECT_EQ(sim_.command("START"), "ERR 5 not allowed in this state");
+  EXPECT_EQ(sim_.command("NEXT"), "ERR 5 not allowed in this state");
+  EXPECT_EQ(sim_.command("DONE"), "ERR 5 not allowed in this state");
+  EXPECT_EQ(sim_.command("HOME"), "ERR 5 not allowed in this state");
+  EXPECT_EQ(sim_.command("RESUME"), "ERR 5 not allowed in this state");
+  EXPECT_EQ(sim_.command("RESET"), "OK");
+  EXPECT_EQ(sim_.command("COMPUTER"), "OK");
+  sim_.run_for_ms(20);
+  EXPECT_EQ(sim_.state(), CycleState::idle);
+  EXPECT_EQ(sim_.command("COMPUTER"), "ERR 5 not allowed in this state");
+  EXPECT_EQ(sim_.command("LOADED"), "OK");
+  EXPECT_EQ(sim_.command("START"), "OK");
+  sim_.run_for_ms(500);
+  EXPECT_EQ(sim_.state(), CycleState::approach);
+  EXPECT_EQ(sim_.command("HOLD"), "OK");
+  sim_.run_until([&] { return std::abs(sim_.plant().truth().speed_rpm) < 1.0; }, 3.0);
+  EXPECT_EQ(sim_.state(), CycleState::hold);
+  EXPECT_EQ(sim_.command("RESUME"), "OK");
+  sim_.run_for_ms(300);
+  EXPECT_EQ(sim_.state(), CycleState::approach);
+  EXPECT_GT(sim_.plant().truth().speed_rpm, 50.0);
+  EXPECT_EQ(sim_.command("STOP"), "OK");
+  sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 3.0);
+  EXPECT_EQ(sim_.state(), CycleState::stopped);
+  EXPECT_EQ(sim_.command("HOME"), "OK");
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::idle; }, 20.0));
+  EXPECT_NEAR(sim_.plant().truth().position_m, 0.0, 0.03);
+  EXPECT_EQ(sim_.command("BACKUP"), "OK");
+  sim_.run_for_ms(20);
+  EXPECT_EQ(sim_.state(), CycleState::backup);
+  EXPECT_FALSE(sim_.board().plant_commands().computer_selected);
+}
+
+TEST_F(Protocol, ResetReportsFaultsWhoseCauseRemains) {
+  sim_.plant().console().emergency_stop = true;
+  sim_.run_for_ms(20);
+  EXPECT_EQ(sim_.command("FAULTS"), "OK emergency_stop,drive_not_ready");
+  EXPECT_EQ(sim_.command("RESET"), "ERR 11 faults remain: emergency_stop drive_not_ready");
+  sim_.plant().console().emergency_stop = false;
+  sim_.run_for_ms(20);
+  EXPECT_EQ(sim_.command("RESET"), "OK");
+  EXPECT_EQ(sim_.command("FAULTS"), "OK none");
+}
+
+TEST_F(Protocol, ShortcutsForOverrideMonitorTelemetryAndRemote) {
+  EXPECT_EQ(sim_.command("OVERRIDE 80"), "OK feed_override_percent=80");
+  EXPECT_EQ(sim_.command("OVERRIDE 120"), "ERR 3 out of range: feed_override_percent in [10, 100]");
+  EXPECT_EQ(sim_.command("MONITOR ON"), "OK monitor_only=1");
+  EXPECT_EQ(sim_.command("MONITOR OFF"), "OK monitor_only=0");
+  EXPECT_EQ(sim_.command("MONITOR MAYBE"), "ERR 6 expects ON or OFF");
+  EXPECT_EQ(sim_.command("REMOTE ON"), "OK remote on");
+  EXPECT_EQ(sim_.command("REMOTE OFF"), "OK remote off");
+  EXPECT_EQ(sim_.command("TELEMETRY ON"), "OK telemetry on");
+  sim_.run_for_ms(400);
+  const auto on = sim_.telemetry().size();
+  EXPECT_GE(on, 9U);  // 25 lines a second
+  EXPECT_LE(on, 11U);
+  EXPECT_EQ(sim_.command("TELEMETRY OFF"), "OK telemetry off");
+  sim_.run_for_ms(400);
+  EXPECT_LE(sim_.telemetry().size(), on + 2U);
+  // T time_ms state position_m feed_m_min current_a setpoint_a kj p0 p1 p2 faults
+  const std::string line = sim_.telemetry().back();
+  int fields = 0;
+  for (std::size_t i = 0; i <= line.size(); ++i) {
+    fields += (i == line.size() || line[i] == ' ') ? 1 : 0;
+  }
+  EXPECT_EQ(fields, 12) << line;
+}
+
+TEST_F(Protocol, BadInputGetsAnErrorAndChangesNothing) {
+  const std::string before = sim_.command("GET current_setpoint_a");
+  EXPECT_EQ(sim_.command("FLY"), "ERR 1 unknown command");
+  EXPECT_EQ(sim_.command(std::string(200, 'A')), "ERR 4 line too long");
+  EXPECT_EQ(sim_.command("SET current_setpoint_a 10 11"), "ERR 6 too many words");
+  EXPECT_EQ(sim_.command("START now"), "ERR 6 takes no argument");
+  sim_.inject({'S', 'E', 'T', 0x00, 0xFF, 0x1B, '\n'});
+  sim_.run_for_ms(10);
+  const auto lines = sim_.take_lines();
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back(), "ERR 7 binary data");
+  EXPECT_EQ(sim_.command(""), "(no reply)");  // an empty line is not a command
+  EXPECT_EQ(sim_.command("GET current_setpoint_a"), before);
+  EXPECT_EQ(sim_.state(), CycleState::backup);
+}
+
+TEST_F(Protocol, AFloodOfGarbageNeitherBlocksTheLoopsNorOverflows) {
+  std::mt19937 rng(17);
+  std::vector<std::uint8_t> junk(3000);
+  for (auto& b : junk) {
+    b = static_cast<std::uint8_t>(rng());
+  }
+  const auto ticks_before = sim_.board().speed_loop_timer().fired();
+  for (int round = 0; round < 5; ++round) {
+    sim_.inject(junk);
+    sim_.run_for_ms(200);
+  }
+  EXPECT_EQ(sim_.board().speed_loop_timer().fired() - ticks_before, 200U);  // every 5 ms ran
+  EXPECT_EQ(sim_.board().watchdog().missed_services(), 0U);
+  EXPECT_EQ(sim_.state(), CycleState::backup);
+  EXPECT_EQ(sim_.window().faults, 0U);
+  // And the link still works afterwards.
+  sim_.inject({'\n'});  // ends the last, overlong garbage line (ERR 4)
+  sim_.run_for_ms(5);
+  sim_.take_lines();
+  EXPECT_EQ(sim_.command("PING"), "OK pong");
+}
+
+}  // namespace
