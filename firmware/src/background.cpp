@@ -19,7 +19,7 @@ void Firmware::send(const char* text, std::size_t length) {
     return;
   }
   for (std::size_t i = 0; i < length; ++i) {
-    tx_[tx_size_++] = text[i];
+    tx_[tx_size_++] = static_cast<std::uint8_t>(text[i]);
   }
   tx_[tx_size_++] = '\n';
 }
@@ -45,7 +45,7 @@ void Firmware::flush_tx() {
   if (tx_size_ == 0) {
     return;
   }
-  const std::size_t written = io_.link.write(reinterpret_cast<const std::uint8_t*>(tx_), tx_size_);
+  const std::size_t written = io_.link.write(tx_, tx_size_);
   for (std::size_t i = written; i < tx_size_; ++i) {
     tx_[i - written] = tx_[i];
   }

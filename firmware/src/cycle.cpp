@@ -121,18 +121,7 @@ CommandResult CarriageCycle::command(CycleCommand c, bool faults_latched) {
   }
 }
 
-CycleOutputs CarriageCycle::step(const CycleInputs& in, const Config& c, float dt_s) {
-  (void)dt_s;
-  const float k1 = c.feed_per_rpm_m_s;
-  const float standstill = c.standstill_rpm;
-  const bool still = control::abs(in.speed_rpm) < standstill;
-  const float accel_rpm_s = c.acceleration_m_s2 / k1;
-  const float entry_rpm = rpm_from_m_min(control::min(c.entry_feed_m_min, kEntryFeedCapMMin), k1);
-  const float creep_rpm = rpm_from_m_min(c.creep_feed_m_min, k1);
-  const float entry_cam_m = c.loading_to_entry_m;
-  CycleOutputs out;
-
-  // Faults decide first.
+void CarriageCycle::react_to_faults(const CycleInputs& in, CycleOutputs& out) {
   if (in.reaction == Reaction::backup && state_ != CycleState::backup) {
     enter(CycleState::backup);
   } else if ((in.reaction == Reaction::controlled_stop ||
@@ -146,78 +135,131 @@ CycleOutputs CarriageCycle::step(const CycleInputs& in, const Config& c, float d
   }
   out.braking = in.reaction == Reaction::immediate_stop;
   out.drive_off = in.reaction == Reaction::immediate_stop && !in.drive_feedback_ok;
+}
 
-  // A take-over from the backup lands in stopped with held_ == backup: if the saw is
-  // cutting, carry on cutting under closed loop; otherwise stop where we are.
-  if (state_ == CycleState::stopped && held_ == CycleState::backup) {
-    held_ = CycleState::idle;
-    if (in.cutting_current && in.speed_rpm > standstill) {
-      face_seen_ = true;
+// A take-over from the backup lands in stopped with held_ == backup: if the saw is
+// cutting, carry on cutting under closed loop; if moving, stop; at rest on the loading
+// cam, idle; otherwise stay stopped.
+void CarriageCycle::resolve_takeover(const CycleInputs& in, bool still, float standstill_rpm) {
+  if (state_ != CycleState::stopped || held_ != CycleState::backup) {
+    return;
+  }
+  held_ = CycleState::idle;
+  if (in.cutting_current && in.speed_rpm > standstill_rpm) {
+    face_seen_ = true;
+    enter(CycleState::cut);
+  } else if (!still) {
+    enter(CycleState::stopping);
+  } else if (in.at_loading) {
+    log_loaded_ = false;
+    enter(CycleState::idle);
+  }
+}
+
+void CarriageCycle::step_approach(const CycleInputs& in, const Config& c, CycleOutputs& out) {
+  const float k1 = c.feed_per_rpm_m_s;
+  const float entry_rpm = rpm_from_m_min(control::min(c.entry_feed_m_min, kEntryFeedCapMMin), k1);
+  out.direction = Direction::forward;
+  // Plan to be down to entry feed 10 cm before the cam, with the speed loop's lag
+  // planned in as on the return: the carriage trails a decelerating reference by
+  // a T_N and needs about 4 T_N more to settle, so it arrives at the cam at the
+  // entry feed, not above it.
+  constexpr float kSettleM = 0.10F;
+  const float lag_m = control::abs(in.speed_rpm) * k1 * c.speed_loop_time_constant_s;
+  const float to_cam = c.loading_to_entry_m - c.cam_half_width_m - kSettleM - in.position_m - lag_m;
+  const float profile = approach_speed_rpm(to_cam, entry_rpm, c.acceleration_m_s2 / k1, k1);
+  out.target_rpm = control::min(rpm_from_m_min(c.approach_feed_m_min, k1), profile);
+  if (in.at_entry) {
+    face_seen_ = false;
+    entry_start_m_ = in.position_m;
+    entry_travel_m_ = 0.0F;
+    enter(CycleState::entry);
+  }
+}
+
+void CarriageCycle::step_entry(const CycleInputs& in, const Config& c, CycleOutputs& out) {
+  out.direction = Direction::forward;
+  out.target_rpm =
+      rpm_from_m_min(control::min(c.entry_feed_m_min, kEntryFeedCapMMin), c.feed_per_rpm_m_s);
+  if (in.log_face && !face_seen_) {
+    face_seen_ = true;
+    face_position_m_ = in.position_m;
+  }
+  entry_travel_m_ = in.position_m - entry_start_m_;
+  out.face_missing = !face_seen_ && entry_travel_m_ > kFaceSearchM;
+  if (face_seen_) {
+    out.cut_position_m = in.position_m - face_position_m_ - c.face_beam_to_blade_m;
+    out.cutting = out.cut_position_m >= 0.0F;
+    out.entry_stalled = out.cut_position_m > c.entry_length_m + kEntryGiveUpM;
+    if (out.cut_position_m >= c.entry_length_m && in.estimator_ready) {
       enter(CycleState::cut);
-    } else if (!still) {
-      enter(CycleState::stopping);
-    } else if (in.at_loading) {
-      log_loaded_ = false;
-      enter(CycleState::idle);
     }
   }
+}
 
+void CarriageCycle::step_cut(const CycleInputs& in, const Config& c, CycleOutputs& out) {
+  out.direction = Direction::forward;
+  out.target_rpm = in.cut_feed_rpm;
+  out.braking = true;  // the feed backs off at the braking rate; the PID limits it
+  out.cutting = true;
+  out.cut_position_m = in.position_m - face_position_m_ - c.face_beam_to_blade_m;
+  if (in.tail || in.current_gone) {
+    ended_by_tail_ = in.tail;
+    tail_disagreement_ = !in.tail;
+    ++boards_;
+    enter(CycleState::tail_stop);
+  }
+}
+
+void CarriageCycle::step_return(const CycleInputs& in, const Config& c, bool still,
+                                CycleOutputs& out) {
+  const float k1 = c.feed_per_rpm_m_s;
+  const bool to_entry = state_ == CycleState::return_to_entry;
+  const float cam_m = to_entry ? c.loading_to_entry_m : 0.0F;
+  const bool on_cam = to_entry ? in.at_entry : in.at_loading;
+  out.direction = Direction::reverse;
+  reaching_cam_ = reaching_cam_ || on_cam;
+  if (reaching_cam_) {
+    out.target_rpm = 0.0F;
+    if (still) {
+      if (to_entry) {
+        enter(CycleState::set_next_board);
+      } else {
+        log_loaded_ = false;
+        enter(CycleState::idle);
+      }
+    }
+    return;
+  }
+  // The carriage trails its reference by the speed loop's lag T_N, so that much
+  // travel is planned in before the deceleration.
+  const float lag_m = control::abs(in.speed_rpm) * k1 * c.speed_loop_time_constant_s;
+  const float to_cam = in.position_m - (cam_m + c.cam_half_width_m) - lag_m;
+  const float profile = approach_speed_rpm(to_cam, rpm_from_m_min(c.creep_feed_m_min, k1),
+                                           c.acceleration_m_s2 / k1, k1);
+  out.target_rpm = -control::min(rpm_from_m_min(c.return_feed_m_min, k1), profile);
+}
+
+CycleOutputs CarriageCycle::step(const CycleInputs& in, const Config& c, float dt_s) {
+  (void)dt_s;
+  const bool still = control::abs(in.speed_rpm) < c.standstill_rpm;
+  CycleOutputs out;
+  react_to_faults(in, out);
+  resolve_takeover(in, still, c.standstill_rpm);
   switch (state_) {
     case CycleState::idle:
     case CycleState::set_next_board:
     case CycleState::stopped:
       out.direction = Direction::none;
       break;
-    case CycleState::approach: {
-      out.direction = Direction::forward;
-      // Plan to be down to entry feed 10 cm before the cam, with the speed loop's lag
-      // planned in as on the return: the carriage trails a decelerating reference by
-      // a T_N and needs about 4 T_N more to settle, so it arrives at the cam at the
-      // entry feed, not above it.
-      constexpr float kSettleM = 0.10F;
-      const float lag_m = control::abs(in.speed_rpm) * k1 * c.speed_loop_time_constant_s;
-      const float to_cam = entry_cam_m - c.cam_half_width_m - kSettleM - in.position_m - lag_m;
-      const float profile = approach_speed_rpm(to_cam, entry_rpm, accel_rpm_s, k1);
-      out.target_rpm = control::min(rpm_from_m_min(c.approach_feed_m_min, k1), profile);
-      if (in.at_entry) {
-        face_seen_ = false;
-        entry_start_m_ = in.position_m;
-        entry_travel_m_ = 0.0F;
-        enter(CycleState::entry);
-      }
+    case CycleState::approach:
+      step_approach(in, c, out);
       break;
-    }
-    case CycleState::entry: {
-      out.direction = Direction::forward;
-      out.target_rpm = entry_rpm;
-      if (in.log_face && !face_seen_) {
-        face_seen_ = true;
-        face_position_m_ = in.position_m;
-      }
-      entry_travel_m_ = in.position_m - entry_start_m_;
-      out.face_missing = !face_seen_ && entry_travel_m_ > kFaceSearchM;
-      if (face_seen_) {
-        out.cut_position_m = in.position_m - face_position_m_ - c.face_beam_to_blade_m;
-        out.cutting = out.cut_position_m >= 0.0F;
-        out.entry_stalled = out.cut_position_m > c.entry_length_m + kEntryGiveUpM;
-        if (out.cut_position_m >= c.entry_length_m && in.estimator_ready) {
-          enter(CycleState::cut);
-        }
-      }
+    case CycleState::entry:
+      step_entry(in, c, out);
       break;
-    }
     case CycleState::cut:
-      out.direction = Direction::forward;
-      out.target_rpm = in.cut_feed_rpm;
-      out.braking = true;  // the feed backs off at the braking rate; the PID limits it
-      out.cutting = true;
-      out.cut_position_m = in.position_m - face_position_m_ - c.face_beam_to_blade_m;
-      if (in.tail || in.current_gone) {
-        ended_by_tail_ = in.tail;
-        tail_disagreement_ = !in.tail;
-        ++boards_;
-        enter(CycleState::tail_stop);
-      }
+      step_cut(in, c, out);
       break;
     case CycleState::tail_stop:
       out.direction = Direction::forward;
@@ -228,32 +270,9 @@ CycleOutputs CarriageCycle::step(const CycleInputs& in, const Config& c, float d
       }
       break;
     case CycleState::return_to_entry:
-    case CycleState::return_to_loading: {
-      const bool to_entry = state_ == CycleState::return_to_entry;
-      const float cam_m = to_entry ? entry_cam_m : 0.0F;
-      const bool on_cam = to_entry ? in.at_entry : in.at_loading;
-      out.direction = Direction::reverse;
-      reaching_cam_ = reaching_cam_ || on_cam;
-      if (reaching_cam_) {
-        out.target_rpm = 0.0F;
-        if (still) {
-          if (to_entry) {
-            enter(CycleState::set_next_board);
-          } else {
-            log_loaded_ = false;
-            enter(CycleState::idle);
-          }
-        }
-      } else {
-        // The carriage trails its reference by the speed loop's lag T_N, so that much
-        // travel is planned in before the deceleration.
-        const float lag_m = control::abs(in.speed_rpm) * k1 * c.speed_loop_time_constant_s;
-        const float to_cam = in.position_m - (cam_m + c.cam_half_width_m) - lag_m;
-        const float profile = approach_speed_rpm(to_cam, creep_rpm, accel_rpm_s, k1);
-        out.target_rpm = -control::min(rpm_from_m_min(c.return_feed_m_min, k1), profile);
-      }
+    case CycleState::return_to_loading:
+      step_return(in, c, still, out);
       break;
-    }
     case CycleState::hold:
       out.direction =
           (held_ == CycleState::return_to_entry || held_ == CycleState::return_to_loading)
@@ -263,7 +282,7 @@ CycleOutputs CarriageCycle::step(const CycleInputs& in, const Config& c, float d
       out.cutting = held_ == CycleState::cut || held_ == CycleState::entry;
       break;
     case CycleState::stopping:
-      out.direction = in.speed_rpm < -standstill ? Direction::reverse : Direction::forward;
+      out.direction = in.speed_rpm < -c.standstill_rpm ? Direction::reverse : Direction::forward;
       out.target_rpm = 0.0F;
       if (still) {
         enter(CycleState::stopped);

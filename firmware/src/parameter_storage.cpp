@@ -62,8 +62,10 @@ ParameterStorage::Copy ParameterStorage::read_copy(std::size_t sector) {
   }
   copy.erased = erased;
   const std::uint32_t crc = crc32(record + kHeaderBytes, kPayloadBytes, crc32(record, 12));
-  const auto version = static_cast<std::uint16_t>(record[4] | (record[5] << 8U));
-  const auto count = static_cast<std::uint16_t>(record[6] | (record[7] << 8U));
+  const auto version = static_cast<std::uint16_t>(static_cast<unsigned>(record[4]) |
+                                                  (static_cast<unsigned>(record[5]) << 8U));
+  const auto count = static_cast<std::uint16_t>(static_cast<unsigned>(record[6]) |
+                                                (static_cast<unsigned>(record[7]) << 8U));
   if (get32(record) != kMagic || version != kFormatVersion || count != kParameterCount ||
       get32(record + 12) != crc) {
     return copy;

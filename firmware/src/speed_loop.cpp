@@ -33,9 +33,14 @@ bool active(hal::DigitalInput& input, bool if_unreadable) {
   return r.ok() ? r.value == hal::State::active : if_unreadable;
 }
 
+// Whole 5 ms ticks in `seconds`, rounded to nearest, at least one.
 std::uint32_t ticks_for(float seconds) {
   const float ticks = seconds / kDt;
-  return ticks < 1.0F ? 1U : static_cast<std::uint32_t>(ticks + 0.5F);
+  if (ticks < 1.0F) {
+    return 1U;
+  }
+  const auto whole = static_cast<std::uint32_t>(ticks);
+  return ticks - static_cast<float>(whole) >= 0.5F ? whole + 1U : whole;
 }
 
 }  // namespace

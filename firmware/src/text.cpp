@@ -103,35 +103,10 @@ TextWriter& TextWriter::fixed(float value, int decimals) {
   return *this;
 }
 
-// About eight significant digits: fixed point from 0.01 up, scientific below.
-TextWriter& TextWriter::number(float value) {
-  const float magnitude = value < 0.0F ? -value : value;
-  if (value != value || !control::is_finite(value) || magnitude == 0.0F) {
-    return fixed(value, 0);
-  }
-  if (magnitude < 0.01F) {
-    int exponent = 0;
-    float mantissa = magnitude;
-    while (mantissa < 1.0F) {
-      mantissa *= 10.0F;
-      --exponent;
-    }
-    if (value < 0.0F) {
-      character('-');
-    }
-    fixed(mantissa, 7);
-    character('e');
-    return integer(exponent);
-  }
-  int integer_digits = 0;
-  for (float v = magnitude; v >= 1.0F && integer_digits < 12; v /= 10.0F) {
-    ++integer_digits;
-  }
-  const int decimals =
-      magnitude < 1.0F ? (magnitude < 0.1F ? 9 : 8) : control::max(0, 8 - integer_digits);
+// Fixed point with trailing zeros (and a bare point) dropped: 17.900000 is 17.9.
+TextWriter& TextWriter::trimmed(float value, int decimals) {
   const std::size_t start = size_;
   fixed(value, decimals);
-  // Trailing zeros say nothing: 17.900000 is written 17.9, and 16.000 as 16.
   bool has_point = false;
   for (std::size_t i = start; i < size_; ++i) {
     has_point = has_point || buffer_[i] == '.';
@@ -146,6 +121,45 @@ TextWriter& TextWriter::number(float value) {
     buffer_[size_] = '\0';
   }
   return *this;
+}
+
+// Seven significant digits, a float's own precision (more would print its noise):
+// fixed point from 0.01 up, scientific below.
+TextWriter& TextWriter::number(float value) {
+  constexpr int kSignificant = 7;
+  const float magnitude = value < 0.0F ? -value : value;
+  if (value != value || !control::is_finite(value) || magnitude == 0.0F) {
+    return fixed(value, 0);
+  }
+  if (magnitude < 0.01F) {
+    // Scale by an exact power of ten in one multiplication, so no error accumulates.
+    int exponent = 0;
+    float power = 1.0F;
+    while (magnitude * power < 1.0F && exponent > -45) {
+      power *= 10.0F;
+      --exponent;
+    }
+    float mantissa = magnitude * power;
+    if (mantissa >= 10.0F) {
+      mantissa /= 10.0F;
+      ++exponent;
+    }
+    if (value < 0.0F) {
+      character('-');
+    }
+    trimmed(mantissa, kSignificant - 1);
+    character('e');
+    return integer(exponent);
+  }
+  int integer_digits = 0;
+  float remaining = magnitude;
+  while (remaining >= 1.0F && integer_digits < 12) {
+    remaining /= 10.0F;
+    ++integer_digits;
+  }
+  const int decimals = magnitude < 1.0F ? (magnitude < 0.1F ? kSignificant + 1 : kSignificant)
+                                        : control::max(0, kSignificant - integer_digits);
+  return trimmed(value, decimals);
 }
 
 bool parse_float(const char* text, std::size_t length, float& out) {

@@ -9,3 +9,4 @@ saw_add_test(interlock_property_test SOURCES interlock_property_test.cpp LIBS fi
 if(SAW_SANITIZE)
   target_compile_definitions(interlock_property_test PRIVATE SAW_SANITIZED=1)
 endif()
+saw_add_test(docs_test SOURCES docs_test.cpp LIBS firmware)

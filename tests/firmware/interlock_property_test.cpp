@@ -28,10 +28,26 @@ class Properties {
   explicit Properties(saw::test::SimFirmware& sim) : sim_(sim) {}
 
   void check() {
+    ++checks_;
+    check_directions();
+    check_entry_feed();
+    ++states_[sim_.state()];
+  }
+
+  long checks_ = 0;
+  long both_ = 0;
+  long against_motion_ = 0;
+  long reversals_ = 0;
+  long reversal_while_moving_ = 0;
+  long entry_checks_ = 0;
+  long entry_over_ = 0;
+  std::map<CycleState, long> states_;
+
+ private:
+  void check_directions() {
     const auto c = sim_.board().plant_commands();
     const auto& t = sim_.plant().truth();
     const double now = t.time_s;
-    ++checks_;
     if (c.drive_forward && c.drive_reverse) {
       ++both_;
     }
@@ -73,6 +89,11 @@ class Properties {
       }
       was_on_[d] = on;
     }
+  }
+
+  void check_entry_feed() {
+    const auto& t = sim_.plant().truth();
+    const double now = t.time_s;
     if (sim_.state() == CycleState::entry) {
       ++entry_checks_;
       if (t.feed_m_min > kEntryFeedLimit * 1.02 ||
@@ -88,19 +109,8 @@ class Properties {
         }
       }
     }
-    ++states_[sim_.state()];
   }
 
-  long checks_ = 0;
-  long both_ = 0;
-  long against_motion_ = 0;
-  long reversals_ = 0;
-  long reversal_while_moving_ = 0;
-  long entry_checks_ = 0;
-  long entry_over_ = 0;
-  std::map<CycleState, long> states_;
-
- private:
   saw::test::SimFirmware& sim_;
   bool was_on_[2] = {false, false};
   int last_engaged_ = -1;

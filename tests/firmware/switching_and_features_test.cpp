@@ -193,7 +193,8 @@ TEST(MillFeatures, TheFeedBacksOffFasterThanItRecovers) {
     if (++k % 40 != 0) {
       return;
     }
-    const double feed = firmware::m_min_from_rpm(sim.window().speed_reference_rpm, 0.00098F);
+    const auto feed =
+        static_cast<double>(firmware::m_min_from_rpm(sim.window().speed_reference_rpm, 0.00098F));
     if (sim.window().state == CycleState::cut && previous >= 0.0) {
       const double rate = (feed - previous) / 0.04;
       fastest_rise = std::max(fastest_rise, rate);

@@ -78,7 +78,7 @@ TEST(TextWriter, NumbersReadBackTheSame) {
     w.number(value);
     float back = 0.0F;
     ASSERT_TRUE(firmware::parse_float(w.data(), w.size(), back)) << buffer;
-    EXPECT_NEAR(back, value, std::abs(value) * 2e-6F) << buffer;
+    EXPECT_NEAR(back, value, std::abs(value) * 1e-6F) << buffer;  // seven significant digits
   }
 }
 

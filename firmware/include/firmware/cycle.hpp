@@ -96,6 +96,12 @@ class CarriageCycle {
  private:
   void enter(CycleState s);
   bool moving_state() const;
+  void react_to_faults(const CycleInputs& in, CycleOutputs& out);
+  void resolve_takeover(const CycleInputs& in, bool still, float standstill_rpm);
+  void step_approach(const CycleInputs& in, const Config& c, CycleOutputs& out);
+  void step_entry(const CycleInputs& in, const Config& c, CycleOutputs& out);
+  void step_cut(const CycleInputs& in, const Config& c, CycleOutputs& out);
+  void step_return(const CycleInputs& in, const Config& c, bool still, CycleOutputs& out);
 
   CycleState state_ = CycleState::idle;
   CycleState held_ = CycleState::idle;  // the state a hold resumes

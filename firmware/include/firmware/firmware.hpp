@@ -162,7 +162,7 @@ class Firmware {
   std::uint32_t bg_telemetry_dropped_ = 0;
   TickWindow bg_window_{};
   FastStatus bg_status_{};
-  char tx_[2048] = {};
+  std::uint8_t tx_[2048] = {};
   std::size_t tx_size_ = 0;
 
   // --- shared, one writer and one reader each ------------------------------------

@@ -24,9 +24,9 @@ enum class StoreOutcome : std::uint8_t {
 };
 
 struct LoadResult {
-  Config config;
-  StoreOutcome outcome;
-  std::uint32_t sequence;  // of the copy in use; 0 for defaults
+  Config config{};
+  StoreOutcome outcome = StoreOutcome::unavailable;
+  std::uint32_t sequence = 0;  // of the copy in use; 0 for defaults
 };
 
 class ParameterStorage {
@@ -45,10 +45,10 @@ class ParameterStorage {
 
  private:
   struct Copy {
-    bool valid;
-    bool erased;
-    std::uint32_t sequence;
-    Config config;
+    bool valid = false;
+    bool erased = false;
+    std::uint32_t sequence = 0;
+    Config config{};
   };
   Copy read_copy(std::size_t sector);
 

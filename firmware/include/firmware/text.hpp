@@ -20,8 +20,9 @@ class TextWriter {
   TextWriter& hex(std::uint32_t value, int digits);
   // Fixed point with `decimals` digits; NaN and infinities print as nan / inf.
   TextWriter& fixed(float value, int decimals);
-  // Enough significant digits to read the same float back (for parameters).
+  // Seven significant digits, trailing zeros dropped (for parameters).
   TextWriter& number(float value);
+  TextWriter& trimmed(float value, int decimals);
 
   std::size_t size() const { return size_; }
   bool overflowed() const { return overflowed_; }

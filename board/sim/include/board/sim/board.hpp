@@ -65,7 +65,7 @@ inline constexpr hal::Polarity kForwardLimitPolarity = hal::Polarity::active_low
 inline constexpr hal::Polarity kReverseLimitPolarity = hal::Polarity::active_low;
 
 // Operator link and parameter storage.
-inline constexpr std::uint32_t kOperatorLinkBaud = 19200;
+inline constexpr std::uint32_t kOperatorLinkBaud = 115200;  // telemetry needs ~18 kbit/s
 inline constexpr std::size_t kSerialQueueBytes = 4096;
 inline constexpr std::size_t kParameterSectorBytes = 1024;
 inline constexpr std::size_t kParameterSectors = 2;
