@@ -37,6 +37,7 @@ void Firmware::send_status() {
   w.text(" feed_m_min=").fixed(m_min_from_rpm(s.speed_rpm, c.feed_per_rpm_m_s), 2);
   w.text(" saw_current_a=").fixed(s.saw_current_a, 2);
   w.text(" boards=").unsigned_integer(s.boards);
+  w.text(" overruns=").unsigned_integer(s.overruns);
   w.text(" faults=");
   fault_names(w, s.faults);
   reply_ok(w.data());

@@ -126,6 +126,7 @@ void Firmware::fast_checks(const FastInputs& in) {
   // Deadlines: this loop's own period, and the 40 ms loop answering in time.
   if (last_tick_us_ >= 0 && in.now_us - last_tick_us_ > kSpeedPeriod.count_us() * 3 / 2) {
     faults_.raise(Fault::loop_overrun);
+    ++overruns_;
   }
   last_tick_us_ = in.now_us;
   const std::uint32_t load_seq = load_box_.sequence();
@@ -133,6 +134,7 @@ void Firmware::fast_checks(const FastInputs& in) {
   last_load_seq_ = load_seq;
   if (load_stale_ticks_ > 2U * kTicksPerWindow) {
     faults_.raise(Fault::loop_overrun);
+    overruns_ += load_stale_ticks_ == 2U * kTicksPerWindow + 1U ? 1U : 0U;  // once per stall
   }
 
   // The causes the 5 ms loop watches itself, for the operator reset.
@@ -276,6 +278,12 @@ void Firmware::speed_tick() {
       faults_.raise(static_cast<Fault>(f));
     }
   }
+  // A 40 ms overrun is counted once per answer that reports it.
+  if ((fast_load_.slow_causes & bit(Fault::loop_overrun)) != 0U &&
+      fast_load_.window != counted_overrun_window_) {
+    counted_overrun_window_ = fast_load_.window;
+    ++overruns_;
+  }
   const std::uint32_t slow_mask = bit(Fault::estimator_unhealthy) | bit(Fault::link_timeout);
   faults_.set_causes(slow_mask, fast_load_.slow_causes);
   handle_commands(in);
@@ -311,7 +319,7 @@ void Firmware::speed_tick() {
   io_.alarm.set_state(faults_.any() ? hal::State::active : hal::State::inactive);
   publish_sample(in, out);
   status_box_.write({cycle_.state(), out.computer_in_control, odometry_.position_m(), in.speed_rpm,
-                     in.saw_current_a, faults_.latched(), cycle_.boards_cut()});
+                     in.saw_current_a, faults_.latched(), cycle_.boards_cut(), overruns_});
   ++ticks_;
 }
 

@@ -98,8 +98,12 @@ INSTANTIATE_TEST_SUITE_P(States, EmergencyStopInEveryState,
                            return std::string(firmware::name(param_info.param));
                          });
 
-TEST_F(Faults, LossOfDriveReadyInTheCutDropsTheDrive) {
-  run_to(CycleState::cut);
+class DriveReadyLostInEveryState : public FaultFixture<testing::TestWithParam<CycleState>> {};
+
+TEST_P(DriveReadyLostInEveryState, DropsTheDrive) {
+  if (this->GetParam() != CycleState::idle) {
+    run_to(this->GetParam());
+  }
   sim_.plant().drive().set_faulted(true);
   const int took =
       ms_until([&] { return drive_released() && latched(Fault::drive_not_ready); }, 100);
@@ -107,6 +111,13 @@ TEST_F(Faults, LossOfDriveReadyInTheCutDropsTheDrive) {
   EXPECT_LE(took, budget_ms(Fault::drive_not_ready));
   ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
 }
+
+INSTANTIATE_TEST_SUITE_P(States, DriveReadyLostInEveryState,
+                         testing::Values(CycleState::idle, CycleState::approach, CycleState::entry,
+                                         CycleState::cut, CycleState::return_to_entry),
+                         [](const testing::TestParamInfo<CycleState>& param_info) {
+                           return std::string(firmware::name(param_info.param));
+                         });
 
 TEST_F(Faults, OvercurrentTripsAfterItsTimeAndBrakesToStandstill) {
   run_to(CycleState::cut);
@@ -124,8 +135,10 @@ TEST_F(Faults, OvercurrentTripsAfterItsTimeAndBrakesToStandstill) {
   ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
 }
 
-TEST_F(Faults, SawCurrentSensorOpenHandsOverToTheBackup) {
-  run_to(CycleState::cut);
+class SawSensorOpenWhileCutting : public FaultFixture<testing::TestWithParam<CycleState>> {};
+
+TEST_P(SawSensorOpenWhileCutting, HandsOverToTheBackup) {
+  run_to(this->GetParam());
   sim_.board().saw_current_fake().set_fault([](double) { return 0.0; });  // open: 0 counts
   const int took = ms_until([&] { return !sim_.board().plant_commands().computer_selected; }, 500);
   ASSERT_GE(took, 0);
@@ -134,6 +147,12 @@ TEST_F(Faults, SawCurrentSensorOpenHandsOverToTheBackup) {
   sim_.run_for_ms(50);
   EXPECT_EQ(sim_.state(), CycleState::backup);
 }
+
+INSTANTIATE_TEST_SUITE_P(States, SawSensorOpenWhileCutting,
+                         testing::Values(CycleState::approach, CycleState::entry, CycleState::cut),
+                         [](const testing::TestParamInfo<CycleState>& param_info) {
+                           return std::string(firmware::name(param_info.param));
+                         });
 
 TEST_F(Faults, SawCurrentSensorReadingBelowNoLoadIsImplausible) {
   run_to(CycleState::cut);
@@ -190,6 +209,7 @@ TEST_F(Faults, AStalledLoadLoopIsAMissedDeadlineAndStarvesTheWatchdog) {
   EXPECT_LE(took, (2 * firmware::kTicksPerWindow + 2) * kPeriodMs);
   sim_.run_for_ms(200);
   EXPECT_GT(sim_.board().watchdog().missed_services(), 0U);
+  EXPECT_EQ(sim_.firmware().status().overruns, 1U);  // counted once per stall
 }
 
 TEST_F(Faults, ALateSpeedTickIsAnOverrun) {

@@ -64,31 +64,33 @@ class Properties {
     for (int d = 0; d < 2; ++d) {
       const bool on = d == 0 ? c.drive_forward : c.drive_reverse;
       if (on && !was_on_[d] && c.computer_selected) {
-        const double against = d == 0 ? -t.speed_rpm : t.speed_rpm;
-        if (against > kStillRpm) {
-          ++against_motion_;
-        }
-        if (last_engaged_ == 1 - d) {
-          ++reversals_;
-          const double still_for = now - std::max(last_moving_s_, released_at_s_[1 - d]);
-          if (std::abs(t.speed_rpm) >= kStillRpm ||
-              now - released_at_s_[1 - d] < kDeadTimeS - 1e-3 || still_for < 0.0) {
-            ++reversal_while_moving_;
-            if (reversal_while_moving_ < 5) {
-              std::printf(
-                  "reversal at %.3f: speed %.1f released %.3f ago, still for %.3f, state %s\n", now,
-                  t.speed_rpm, now - released_at_s_[1 - d], still_for,
-                  firmware::name(sim_.state()));
-            }
-          }
-        }
-        last_engaged_ = d;
+        on_engaged(d, t.speed_rpm, now);
       }
       if (!on && was_on_[d]) {
         released_at_s_[d] = now;
       }
       was_on_[d] = on;
     }
+  }
+
+  // Direction d (0 forward, 1 reverse) has just come on.
+  void on_engaged(int d, double speed_rpm, double now) {
+    const double against = d == 0 ? -speed_rpm : speed_rpm;
+    if (against > kStillRpm) {
+      ++against_motion_;
+    }
+    if (last_engaged_ == 1 - d) {
+      ++reversals_;
+      const double since_release = now - released_at_s_[1 - d];
+      const double still_for = now - std::max(last_moving_s_, released_at_s_[1 - d]);
+      const bool bad =
+          std::abs(speed_rpm) >= kStillRpm || since_release < kDeadTimeS - 1e-3 || still_for < 0.0;
+      if (bad && ++reversal_while_moving_ < 5) {
+        std::printf("reversal at %.3f: speed %.1f released %.3f ago, still for %.3f, state %s\n",
+                    now, speed_rpm, since_release, still_for, firmware::name(sim_.state()));
+      }
+    }
+    last_engaged_ = d;
   }
 
   void check_entry_feed() {

@@ -99,6 +99,8 @@ class Firmware {
   std::int64_t last_tick_us_ = -1;
   std::uint32_t last_load_seq_ = 0;
   std::uint32_t load_stale_ticks_ = 0;
+  std::uint32_t overruns_ = 0;
+  std::uint32_t counted_overrun_window_ = 0;
   TickWindow building_{};
   std::uint32_t window_number_ = 0;
   bool window_saturated_ = false;

@@ -42,6 +42,7 @@ struct FastStatus {
   float saw_current_a;
   std::uint32_t faults;
   std::uint32_t boards;
+  std::uint32_t overruns;  // missed deadlines of either loop since start
 };
 
 // The 40 ms loop's answer to the 5 ms loop.
