@@ -6,13 +6,6 @@ namespace {
 
 constexpr hal::Duration kWatchdogTimeout = hal::Duration::milliseconds(100);
 
-control::PiConfig<float> pi_config(const Config& c) {
-  return {c.speed_pi_gain_a_per_rpm,
-          c.speed_pi_integral_time_s,
-          kSpeedPeriod.as_seconds(),
-          {-c.armature_current_limit_a, c.armature_current_limit_a}};
-}
-
 void on_speed_timer(void* self) {
   static_cast<Firmware*>(self)->speed_tick();
 }
@@ -22,8 +15,15 @@ void on_load_timer(void* self) {
 
 }  // namespace
 
+control::PiConfig<float> speed_pi_config(const Config& c) {
+  return {c.speed_pi_gain_a_per_rpm,
+          c.speed_pi_integral_time_s,
+          kSpeedPeriod.as_seconds(),
+          {-c.armature_current_limit_a, c.armature_current_limit_a}};
+}
+
 Firmware::Firmware(const Io& io, const Scaling& scaling, ProductionLog& production_log)
-    : speed_pi_(pi_config(Config{})),
+    : speed_pi_(speed_pi_config(Config{})),
       load_pid_({0.0F, 1.0F}),
       storage_(io.store),
       io_(io),
@@ -52,7 +52,7 @@ hal::Status Firmware::start() {
   publish_config();
   fast_config_ = bg_config_;
   fast_config_seq_ = config_box_.sequence();
-  speed_pi_ = control::IncrementalPi<float>(pi_config(fast_config_));
+  speed_pi_ = control::IncrementalPi<float>(speed_pi_config(fast_config_));
   load_config_ = bg_config_;
   load_config_seq_ = config_box_.sequence();
   no_load_current_a_ = bg_config_.no_load_current_a;

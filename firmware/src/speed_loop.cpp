@@ -257,11 +257,7 @@ void Firmware::speed_tick() {
     fast_config_seq_ = config_box_.sequence();
     fast_config_ = config_box_.read();
     const float output = speed_pi_.output();
-    speed_pi_ = control::IncrementalPi<float>(
-        {fast_config_.speed_pi_gain_a_per_rpm,
-         fast_config_.speed_pi_integral_time_s,
-         kDt,
-         {-fast_config_.armature_current_limit_a, fast_config_.armature_current_limit_a}});
+    speed_pi_ = control::IncrementalPi<float>(speed_pi_config(fast_config_));
     speed_pi_.initialise(output, 0.0F);
   }
   FastInputs in{};

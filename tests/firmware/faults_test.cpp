@@ -24,12 +24,7 @@ double ms(float seconds) {
 template <typename Base>
 class FaultFixture : public Base {
  protected:
-  void SetUp() override {
-    sim_.boot();
-    ASSERT_EQ(sim_.command("COMPUTER"), "OK");
-    sim_.run_for_ms(50);
-    ASSERT_EQ(sim_.command("LOADED"), "OK");
-  }
+  void SetUp() override { sim_.ready_to_start(); }
 
   // Starts a cycle and runs until `state` (and, for the cut, a metre into the log).
   void run_to(CycleState state) {

@@ -54,6 +54,16 @@ class SimFirmware {
     run_for_ms(100);
   }
 
+  // Boots, takes over from the backup on the loading cam and confirms a log: ready for
+  // START.
+  void ready_to_start() {
+    boot();
+    ASSERT_EQ(command("COMPUTER"), "OK");
+    run_for_ms(50);
+    ASSERT_EQ(state(), firmware::CycleState::idle);
+    ASSERT_EQ(command("LOADED"), "OK");
+  }
+
   void run_for_ms(int ms) {
     for (int i = 0; i < ms; ++i) {
       step_1ms();

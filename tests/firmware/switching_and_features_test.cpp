@@ -14,12 +14,7 @@ using firmware::CycleState;
 
 class OnTheSaw : public testing::Test {
  protected:
-  void SetUp() override {
-    sim_.boot();
-    ASSERT_EQ(sim_.command("COMPUTER"), "OK");
-    sim_.run_for_ms(50);
-    ASSERT_EQ(sim_.command("LOADED"), "OK");
-  }
+  void SetUp() override { sim_.ready_to_start(); }
   void start_and_run_until(const std::function<bool()>& done, double max_s = 60.0) {
     ASSERT_EQ(sim_.command("START"), "OK");
     ASSERT_TRUE(sim_.run_until(done, max_s)) << "stuck in " << firmware::name(sim_.state());
@@ -101,13 +96,10 @@ struct CutMeans {
 
 CutMeans run_cut(const std::vector<std::string>& setup, double from, double to) {
   saw::test::SimFirmware sim(saw::test::paper_scenario());
-  sim.boot();
-  EXPECT_EQ(sim.command("COMPUTER"), "OK");
-  sim.run_for_ms(50);
+  sim.ready_to_start();
   for (const auto& line : setup) {
     EXPECT_EQ(sim.command(line).rfind("OK", 0), 0U) << line;
   }
-  EXPECT_EQ(sim.command("LOADED"), "OK");
   EXPECT_EQ(sim.command("START"), "OK");
   double feed = 0.0;
   double load = 0.0;
@@ -134,13 +126,10 @@ TEST(MillFeatures, OverrideLowersTheFeedByItsPercentage) {
 
 TEST(MillFeatures, MonitorOnlyHoldsTheOperatorFeedWhileIdentifying) {
   saw::test::SimFirmware sim(saw::test::paper_scenario());
-  sim.boot();
-  EXPECT_EQ(sim.command("COMPUTER"), "OK");
-  sim.run_for_ms(50);
+  sim.ready_to_start();
   EXPECT_EQ(sim.command("SET monitor_feed_m_min 20"), "OK monitor_feed_m_min=20");
   EXPECT_EQ(sim.command("MONITOR ON"), "OK monitor_only=1");
   EXPECT_EQ(sim.command("TELEMETRY ON"), "OK telemetry on");
-  EXPECT_EQ(sim.command("LOADED"), "OK");
   EXPECT_EQ(sim.command("START"), "OK");
   double worst_feed_error = 0.0;
   double kj_error_sq = 0.0;
@@ -167,12 +156,9 @@ TEST(MillFeatures, MonitorOnlyHoldsTheOperatorFeedWhileIdentifying) {
 
 TEST(MillFeatures, MonitorOnlyStillProtects) {
   saw::test::SimFirmware sim(saw::test::paper_scenario());
-  sim.boot();
-  EXPECT_EQ(sim.command("COMPUTER"), "OK");
-  sim.run_for_ms(50);
+  sim.ready_to_start();
   EXPECT_EQ(sim.command("SET monitor_feed_m_min 70"), "OK monitor_feed_m_min=70");  // too fast
   EXPECT_EQ(sim.command("MONITOR ON"), "OK monitor_only=1");
-  EXPECT_EQ(sim.command("LOADED"), "OK");
   EXPECT_EQ(sim.command("START"), "OK");
   ASSERT_TRUE(sim.run_until([&] { return sim.state() == CycleState::stopped; }, 60.0));
   EXPECT_NE(sim.command("FAULTS").find("overcurrent"), std::string::npos);
@@ -180,10 +166,7 @@ TEST(MillFeatures, MonitorOnlyStillProtects) {
 
 TEST(MillFeatures, TheFeedBacksOffFasterThanItRecovers) {
   saw::test::SimFirmware sim(saw::test::paper_scenario());
-  sim.boot();
-  EXPECT_EQ(sim.command("COMPUTER"), "OK");
-  sim.run_for_ms(50);
-  EXPECT_EQ(sim.command("LOADED"), "OK");
+  sim.ready_to_start();
   EXPECT_EQ(sim.command("START"), "OK");
   double fastest_rise = 0.0;  // of the feed reference, m/min per s, over 40 ms steps
   double fastest_fall = 0.0;
@@ -212,10 +195,7 @@ TEST(MillFeatures, TheFeedBacksOffFasterThanItRecovers) {
 
 TEST(MillFeatures, ProductionLogHasARecordPerBoardAndSurvivesARestart) {
   saw::test::SimFirmware sim(saw::test::paper_scenario());
-  sim.boot();
-  EXPECT_EQ(sim.command("COMPUTER"), "OK");
-  sim.run_for_ms(50);
-  EXPECT_EQ(sim.command("LOADED"), "OK");
+  sim.ready_to_start();
   EXPECT_EQ(sim.command("START"), "OK");
   ASSERT_TRUE(sim.run_until([&] { return sim.state() == CycleState::set_next_board; }, 60.0));
   EXPECT_EQ(sim.command("NEXT"), "OK");

@@ -37,6 +37,7 @@ inline constexpr char kVersion[] = "saw-feed 0.4.0";
 
 // The tuner's configuration from the firmware's.
 control::SelfTunerConfig<float> tuner_config(const Config& config);
+control::PiConfig<float> speed_pi_config(const Config& config);
 
 class Firmware {
  public:
