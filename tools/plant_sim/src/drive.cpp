@@ -68,7 +68,12 @@ void CarriageDrive::step_current(double dt_s, double reference_a) {
   const MotorParameters& m = p_.motor;
   const double i = s_.armature_current_a;
   const double emf = m.emf_v_per_rpm() * s_.speed_rpm;
-  const double decay = std::exp(-dt_s / p_.converter.current_loop_lag_s);
+  // The decay over a step is a constant of the step size: computed once.
+  if (dt_s != decay_dt_s_) {
+    decay_dt_s_ = dt_s;
+    current_decay_ = std::exp(-dt_s / p_.converter.current_loop_lag_s);
+  }
+  const double decay = current_decay_;
   double next = reference_a + (i - reference_a) * decay;
   const double wanted_v =
       m.armature_resistance_ohm * i + m.armature_inductance_h * (next - i) / dt_s + emf;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <numbers>
+
 #include "plant_sim/noise.hpp"
 
 namespace plant_sim {
@@ -16,17 +18,19 @@ Sawmill::Sawmill(const Scenario& scenario, const PlantConfig& config)
                       log_.volume_m3() * config.drive.carriage.wood_density_kg_m3) {
   const CarriageGeometry& g = config_.geometry;
   drive_.place(g.loading_position_m);
+  load_decay_ = std::exp(-kStepS / scenario_.saw.load_time_constant_s);
+  tach_decay_ = std::exp(-kStepS / config_.measurement.tach_filter_s);
   drive_.set_end_stops(g.reverse_limit_m - g.end_stop_overtravel_m,
                        g.forward_limit_m(kMaxLogLengthM) + g.end_stop_overtravel_m);
-  update_truth();
 }
 
 // The select relay: the computer's reference and direction, or the analog backup's.
 DriveTerminals Sawmill::terminals() {
-  const PositionSensors position = sensors().position;
+  const CarriageGeometry& g = config_.geometry;
+  const double p = drive_.state().position_m;
   DriveTerminals t;
-  t.forward_limit = position.forward_limit;
-  t.reverse_limit = position.reverse_limit;
+  t.forward_limit = p >= g.forward_limit_m(kMaxLogLengthM);
+  t.reverse_limit = p <= g.reverse_limit_m;
   t.emergency_stop = console_.emergency_stop;
   const double speed = drive_.state().speed_rpm;
   const AnalogBackupParameters& b = config_.backup;
@@ -65,21 +69,15 @@ void Sawmill::step() {
   // not cut when the carriage backs up, so only forward feed loads it.
   const double n = drive_.state().speed_rpm;
   const double target = kj * std::max(n, 0.0);
-  const double decay = std::exp(-kStepS / scenario_.saw.load_time_constant_s);
-  load_current_a_ = target + (load_current_a_ - target) * decay;
-
-  // Tachogenerator with commutator ripple, through the RC filter ahead of the ADC.
-  const MeasurementParameters& m = config_.measurement;
-  const double ripple = 1.0 + m.tach_ripple_fraction * std::sin(m.tach_ripple_cycles_per_rev *
-                                                                drive_.state().shaft_angle_rad);
-  const double tach_decay = std::exp(-kStepS / m.tach_filter_s);
-  tach_filtered_rpm_ = n * ripple + (tach_filtered_rpm_ - n * ripple) * tach_decay;
+  load_current_a_ = target + (load_current_a_ - target) * load_decay_;
+  // The tachogenerator's mean through the RC filter ahead of the ADC; its commutator
+  // ripple is added where the ADC samples it (measured()).
+  tach_filtered_rpm_ = n + (tach_filtered_rpm_ - n) * tach_decay_;
 
   ++step_;
-  update_truth();
 }
 
-void Sawmill::update_truth() {
+const Truth& Sawmill::truth() const {
   const DriveState& d = drive_.state();
   truth_.time_s = static_cast<double>(step_) * kStepS;
   truth_.position_m = d.position_m;
@@ -91,6 +89,7 @@ void Sawmill::update_truth() {
   truth_.kj_a_per_rpm = log_.kj_a_per_rpm(truth_.cut_position_m);
   truth_.in_wood = log_.in_wood(truth_.cut_position_m);
   truth_.computer_in_control = commands_.computer_selected;
+  return truth_;
 }
 
 double Sawmill::measured(AnalogSignal signal) const {
@@ -99,8 +98,18 @@ double Sawmill::measured(AnalogSignal signal) const {
     case AnalogSignal::saw_current:
       return scenario_.saw.no_load_current_a + load_current_a_ +
              scenario_.sensors.current_noise_a * gaussian(seed, NoiseChannel::saw_current, step_);
-    case AnalogSignal::tachometer:
-      return tach_filtered_rpm_;
+    case AnalogSignal::tachometer: {
+      // Ripple of a fraction r at N cycles per turn, through the filter 1/(tau s + 1):
+      // amplitude r |n| / sqrt(1 + (w tau)^2), lagging by atan(w tau), w = N |dtheta/dt|.
+      const MeasurementParameters& m = config_.measurement;
+      const double n = drive_.state().speed_rpm;
+      const double w = m.tach_ripple_cycles_per_rev * std::abs(n) * 2.0 * std::numbers::pi / 60.0;
+      const double wt = w * m.tach_filter_s;
+      const double ripple =
+          m.tach_ripple_fraction * n / std::sqrt(1.0 + wt * wt) *
+          std::sin(m.tach_ripple_cycles_per_rev * drive_.state().shaft_angle_rad - std::atan(wt));
+      return tach_filtered_rpm_ + ripple;
+    }
     case AnalogSignal::armature_current:
       return drive_.state().armature_current_a +
              config_.measurement.armature_current_noise_a *

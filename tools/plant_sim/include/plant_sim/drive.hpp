@@ -111,6 +111,8 @@ class CarriageDrive {
   double reverse_stop_m_ = -1e9;
   double forward_stop_m_ = 1e9;
   int end_stop_hits_ = 0;
+  double decay_dt_s_ = 0.0;
+  double current_decay_ = 0.0;
 };
 
 }  // namespace plant_sim

@@ -86,7 +86,8 @@ class Sawmill {
 
   double measured(AnalogSignal signal) const;
   Sensors sensors() const;
-  const Truth& truth() const { return truth_; }
+  // Computed when asked: the plant's own step does not need it.
+  const Truth& truth() const;
   const LogProfile& log() const { return log_; }
   const Scenario& scenario() const { return scenario_; }
   const PlantConfig& config() const { return config_; }
@@ -94,7 +95,6 @@ class Sawmill {
 
  private:
   DriveTerminals terminals();
-  void update_truth();
 
   Scenario scenario_;
   PlantConfig config_;
@@ -106,8 +106,10 @@ class Sawmill {
   double load_current_a_ = 0.0;
   double tach_filtered_rpm_ = 0.0;
   double backup_integral_a_ = 0.0;
+  double load_decay_ = 0.0;
+  double tach_decay_ = 0.0;
   std::uint64_t step_ = 0;
-  Truth truth_;
+  mutable Truth truth_;
 };
 
 }  // namespace plant_sim
