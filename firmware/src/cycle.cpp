@@ -12,6 +12,8 @@ constexpr float kEntryFeedCapMMin = 8.0F;
 constexpr float kFaceSearchM = 0.6F;
 // An entry that cannot start the estimator within this much wood is abandoned.
 constexpr float kEntryGiveUpM = 1.0F;
+// Where the tail stop plans to bring the carriage to rest, past the exit.
+constexpr float kExitOvertravelM = 0.02F;
 
 }  // namespace
 
@@ -94,6 +96,7 @@ CommandResult CarriageCycle::command(CycleCommand c, bool faults_latched) {
         return CommandResult::wrong_state;
       }
       face_seen_ = false;
+      tail_seen_ = false;
       entry_travel_m_ = 0.0F;
       enter(CycleState::entry);
       return CommandResult::accepted;
@@ -171,6 +174,7 @@ void CarriageCycle::step_approach(const CycleInputs& in, const Config& c, CycleO
   out.target_rpm = control::min(rpm_from_m_min(c.approach_feed_m_min, k1), profile);
   if (in.at_entry) {
     face_seen_ = false;
+    tail_seen_ = false;
     entry_start_m_ = in.position_m;
     entry_travel_m_ = 0.0F;
     enter(CycleState::entry);
@@ -179,8 +183,10 @@ void CarriageCycle::step_approach(const CycleInputs& in, const Config& c, CycleO
 
 void CarriageCycle::step_entry(const CycleInputs& in, const Config& c, CycleOutputs& out) {
   out.direction = Direction::forward;
-  out.target_rpm =
-      rpm_from_m_min(control::min(c.entry_feed_m_min, kEntryFeedCapMMin), c.feed_per_rpm_m_s);
+  // The entry feed, lowered by the 40 ms loop's guard if even it overloads the saw.
+  out.target_rpm = control::min(
+      rpm_from_m_min(control::min(c.entry_feed_m_min, kEntryFeedCapMMin), c.feed_per_rpm_m_s),
+      in.cut_feed_rpm);
   if (in.log_face && !face_seen_) {
     face_seen_ = true;
     face_position_m_ = in.position_m;
@@ -203,9 +209,28 @@ void CarriageCycle::step_cut(const CycleInputs& in, const Config& c, CycleOutput
   out.braking = true;  // the feed backs off at the braking rate; the PID limits it
   out.cutting = true;
   out.cut_position_m = in.position_m - face_position_m_ - c.face_beam_to_blade_m;
-  if (in.tail || in.current_gone) {
-    ended_by_tail_ = in.tail;
-    tail_disagreement_ = !in.tail;
+  // The tail sensor fires tail_warning_m before the tail leaves the blade. The cut goes
+  // on through it, and the braking starts so that the carriage comes to rest
+  // kExitOvertravelM past the exit: the board is sawn through, and no further.
+  if (in.tail && !tail_seen_) {
+    tail_seen_ = true;
+    tail_position_m_ = in.position_m;
+  }
+  bool stop = false;
+  if (tail_seen_) {
+    const float v_m_s = control::abs(in.speed_rpm) * c.feed_per_rpm_m_s;
+    const float stopping_m =
+        v_m_s * v_m_s / (2.0F * c.braking_m_s2) + v_m_s * c.speed_loop_time_constant_s;
+    const float stop_at_m = tail_position_m_ + c.tail_warning_m + kExitOvertravelM;
+    stop = in.position_m + stopping_m >= stop_at_m;
+  }
+  // The cross-check: the load current at no-load means the blade is out of the wood.
+  if (stop || in.current_gone) {
+    ended_by_tail_ = tail_seen_;
+    tail_disagreement_ = !tail_seen_;
+    board_length_m_ =
+        tail_seen_ ? tail_position_m_ + c.tail_warning_m - face_position_m_ - c.face_beam_to_blade_m
+                   : out.cut_position_m;
     ++boards_;
     enter(CycleState::tail_stop);
   }

@@ -29,6 +29,8 @@ identification::KjEstimatorConfig<float> estimator_config(const Config& c) {
   e.kj_max_a_per_rpm = c.kj_max_a_per_rpm;
   e.kj_initial_a_per_rpm = c.kj_initial_a_per_rpm;
   e.min_speed_rpm = rpm_from_m_min(c.excitation_min_feed_m_min, c.feed_per_rpm_m_s);
+  e.form = c.paper_literal_model >= 0.5F ? identification::ModelForm::paper_literal
+                                         : identification::ModelForm::zero_order_hold;
   return e;
 }
 
@@ -71,8 +73,9 @@ void Firmware::run_identification_and_control(const TickWindow& w, float load_cu
       load_pid_.set_limits(feed_limits(c));
       load_pid_.switch_in(w.speed_reference_rpm, error);
     }
-    const auto tuned =
-        tuners_[active_tuner_.load(std::memory_order_acquire)].tune(estimator_.kj_a_per_rpm());
+    // A fixed K_j makes this the non-adaptive loop a mill would otherwise have.
+    const float kj = c.fixed_kj_a_per_rpm > 0.0F ? c.fixed_kj_a_per_rpm : estimator_.kj_a_per_rpm();
+    const auto tuned = tuners_[active_tuner_.load(std::memory_order_acquire)].tune(kj);
     coefficients_ = tuned.coefficients;
     if (c.monitor_only >= 0.5F) {
       // Monitor only: a fixed feed; the PID tracks it so leaving the mode is bumpless.
@@ -82,6 +85,13 @@ void Firmware::run_identification_and_control(const TickWindow& w, float load_cu
     } else {
       feed_rpm_ = load_pid_.step(error, coefficients_);
     }
+  } else if (s == CycleState::entry) {
+    // The entry guard: the entry feed is constant unless even it would overload the saw
+    // (a large hard log), when it comes down in proportion, to the creep feed at least.
+    const float k1 = c.feed_per_rpm_m_s;
+    const float entry_rpm = rpm_from_m_min(control::min(c.entry_feed_m_min, 8.0F), k1);
+    const float scale = load_current_a > setpoint ? setpoint / load_current_a : 1.0F;
+    feed_rpm_ = control::max(rpm_from_m_min(c.creep_feed_m_min, k1), entry_rpm * scale);
   } else {
     feed_rpm_ = w.speed_reference_rpm;
   }
@@ -126,13 +136,12 @@ void Firmware::track_board(const TickWindow& w, float load_current_a, float feed
     board_.peak_current_a = control::max(board_.peak_current_a, load_current_a);
     board_.max_kj_a_per_rpm = control::max(board_.max_kj_a_per_rpm, kj);
     board_.faults |= w.faults;
-    board_.length_m = w.cut_position_m;
   }
   if (w.state == CycleState::tail_stop && previous_state_ == CycleState::cut &&
       board_windows_ > 0) {
     const auto n = static_cast<float>(board_windows_);
     board_.number = w.boards;
-    board_.length_m += w.last_end_by_tail ? c.tail_warning_m : 0.0F;
+    board_.length_m = w.last_board_length_m;
     board_.cut_time_s = n * kDt;
     board_.mean_feed_m_min = board_feed_sum_ / n;
     board_.mean_current_a = board_current_sum_ / n;

@@ -248,6 +248,7 @@ void Firmware::publish_sample(const FastInputs& in, const CycleOutputs& out) {
   building_.faults = faults_.latched();
   building_.boards = cycle_.boards_cut();
   building_.last_end_by_tail = cycle_.last_end_by_tail_sensor();
+  building_.last_board_length_m = cycle_.last_board_length_m();
   window_box_.write(building_);
   window_saturated_ = false;
 }

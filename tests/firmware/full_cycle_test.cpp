@@ -26,6 +26,9 @@ class FullCycle : public testing::Test {
     ASSERT_EQ(sim_.state(), CycleState::idle);
     sim_.on_step([this] {
       states_.insert(sim_.state());
+      if (sim_.state() == CycleState::tail_stop) {
+        tail_rest_x_ = std::max(tail_rest_x_, sim_.plant().truth().cut_position_m);
+      }
       const auto& t = sim_.plant().truth();
       if (sim_.state() == CycleState::cut && ++k_ % 40 == 0) {
         trace_.x.push_back(t.cut_position_m);
@@ -67,6 +70,7 @@ class FullCycle : public testing::Test {
   std::set<CycleState> states_;
   CutTrace trace_;
   int k_ = 0;
+  double tail_rest_x_ = -1.0;
 };
 
 TEST_F(FullCycle, PaperLogThroughEveryStateAndASecondBoard) {
@@ -76,6 +80,9 @@ TEST_F(FullCycle, PaperLogThroughEveryStateAndASecondBoard) {
   EXPECT_EQ(sim_.command("START"), "OK");
   ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::set_next_board; }, 60.0))
       << "stuck in " << firmware::name(sim_.state());
+  // The board was sawn through: the carriage came to rest just past the log's end.
+  EXPECT_GE(tail_rest_x_, 4.0);
+  EXPECT_LT(tail_rest_x_, 4.06);
   // The carriage stopped on the entry cam, ready for the next board.
   EXPECT_NEAR(sim_.plant().truth().position_m, sim_.plant().config().geometry.entry_position_m(),
               0.03);

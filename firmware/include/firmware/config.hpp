@@ -38,10 +38,12 @@ struct Config {
   float kj_max_a_per_rpm = 0.5F;
   float excitation_min_feed_m_min = 2.4F;  // 40 rpm
   float estimator_reject_limit = 25.0F;    // consecutive rejections before a fault (1 s)
+  float paper_literal_model = 0.0F;  // 1: the paper's eq. 3-6 as printed (for comparison only)
 
   // Self-tuning (docs/self-tuning.md).
   float load_time_constant_s = 0.15F;  // T_j of the saw wheels (identification too)
   float control_weight = 0.5F;         // r, per-unit
+  float fixed_kj_a_per_rpm = 0.0F;     // > 0: tune for this K_j, not the estimate (no adaptation)
   float horizon_samples = 40.0F;
   float speed_loop_time_constant_s = 0.085F;  // T_N of the closed speed loop, measured
   float speed_loop_gain = 1.0F;               // K_N

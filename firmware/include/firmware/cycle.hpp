@@ -59,7 +59,7 @@ struct CycleInputs {
   bool at_entry = false;
   bool log_face = false;
   bool tail = false;
-  float cut_feed_rpm = 0.0F;           // the 40 ms loop's feed for the cut
+  float cut_feed_rpm = 0.0F;           // the 40 ms loop's feed (cut, and entry guard)
   bool estimator_ready = false;        // the one-shot start has its estimate
   bool current_gone = false;           // the load current has fallen to no-load in the cut
   bool cutting_current = false;        // the saw is under load (for a take-over)
@@ -92,6 +92,9 @@ class CarriageCycle {
   // Set when the tail stop came from the current alone (the sensor disagreed).
   bool tail_disagreement() const { return tail_disagreement_; }
   float entry_travel_m() const { return entry_travel_m_; }
+  // The length of the last board cut: from the tail sensor where it fired, else from
+  // where the current ended the cut.
+  float last_board_length_m() const { return board_length_m_; }
 
  private:
   void enter(CycleState s);
@@ -107,6 +110,9 @@ class CarriageCycle {
   CycleState held_ = CycleState::idle;  // the state a hold resumes
   bool log_loaded_ = false;
   bool face_seen_ = false;
+  bool tail_seen_ = false;
+  float tail_position_m_ = 0.0F;
+  float board_length_m_ = 0.0F;
   float face_position_m_ = 0.0F;
   float entry_start_m_ = 0.0F;
   float entry_travel_m_ = 0.0F;

@@ -31,6 +31,7 @@ struct TickWindow {
   std::uint32_t faults;
   std::uint32_t boards;
   bool last_end_by_tail;  // the last cut ended on the tail sensor (not the current)
+  float last_board_length_m;
 };
 
 // The 5 ms loop's state as of its last tick, for the operator link.
