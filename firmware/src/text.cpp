@@ -217,12 +217,19 @@ bool parse_float(const char* text, std::size_t length, float& out) {
   if (magnitude > 38 || magnitude < -45) {
     return false;
   }
+  // One rounding where possible: powers of ten up to 1e10 are exact in float, so
+  // "0.0005" is 5 / 1e4, not 5 divided by ten four times (which lands below 5e-4).
+  constexpr int kExactPowers = 10;
   float value = static_cast<float>(mantissa);
-  for (; exponent > 0; --exponent) {
-    value *= 10.0F;
-  }
-  for (; exponent < 0; ++exponent) {
-    value /= 10.0F;
+  while (exponent != 0) {
+    const int chunk = exponent > 0 ? (exponent > kExactPowers ? kExactPowers : exponent)
+                                   : (exponent < -kExactPowers ? -kExactPowers : exponent);
+    float power = 1.0F;
+    for (int k = 0; k < (chunk > 0 ? chunk : -chunk); ++k) {
+      power *= 10.0F;
+    }
+    value = chunk > 0 ? value * power : value / power;
+    exponent -= chunk;
   }
   if (!control::is_finite(value)) {
     return false;

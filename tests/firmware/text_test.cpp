@@ -31,6 +31,13 @@ TEST(ParseFloat, AcceptsDecimalNumbers) {
   EXPECT_FLOAT_EQ(v, 17.9F);
   EXPECT_TRUE(parse("0", v));
   EXPECT_EQ(v, 0.0F);
+  // Correctly rounded where one division does it: the same float as the literal.
+  EXPECT_TRUE(parse("0.0005", v));
+  EXPECT_EQ(v, 0.0005F);
+  EXPECT_TRUE(parse("0.00098", v));
+  EXPECT_EQ(v, 0.00098F);
+  EXPECT_TRUE(parse("35.9", v));
+  EXPECT_EQ(v, 35.9F);
 }
 
 TEST(ParseFloat, RefusesEverythingElse) {
