@@ -1,0 +1,56 @@
+// The bench's figures of merit (docs/bench.md defines each), computed from a trace of
+// the plant's true state at every simulated millisecond.
+#pragma once
+
+#include <vector>
+
+#include "plant_sim/log_profile.hpp"
+
+namespace bench {
+
+// Carriage speed per DC motor rpm: K1 = 0.098 cm/s per rpm.
+inline constexpr double kFeedPerRpmMS = 0.098e-2;
+
+struct Sample {
+  double time_s;
+  double x_m;             // how far the blade is into the log
+  double load_current_a;  // true I_A
+  double feed_m_s;        // true carriage speed
+  double kj_true_a_per_rpm;
+  double kj_estimate_a_per_rpm;  // the firmware's, from its telemetry
+};
+
+// The firmware's values in the run, and the saw's limit.
+struct RunLimits {
+  double entry_speed_m_min;
+  double entry_length_m;
+  double max_feed_m_min;
+  double current_limit_a;
+};
+
+struct Metrics {
+  bool cut_complete = false;  // the blade went from x = 0 to x = length
+  double cut_time_s = 0.0;
+  double oracle_cut_time_s = 0.0;
+  double throughput_ratio = 0.0;
+  double current_rms_error_a = 0.0;
+  double current_peak_a = 0.0;
+  double overcurrent_a_s = 0.0;
+  double kj_rms_rel_error = 0.0;
+  double mean_feed_m_min = 0.0;
+  double overtravel_m = 0.0;
+};
+
+// The physical limit for the entry rule and the feed limit: the integral over x of
+// dx / v(x), v = entry speed on [0, entry_length), elsewhere
+// min(max feed, K1 * current_limit / K_j(x)).
+double oracle_cut_time_s(const plant_sim::LogProfile& log, const RunLimits& limits);
+
+// The largest feed that keeps the steady current within the limit at the log's largest
+// K_j, knots left out: what an operator sets for a constant feed [m/min].
+double constant_feed_m_min(const plant_sim::LogProfile& log, const RunLimits& limits);
+
+Metrics compute_metrics(const std::vector<Sample>& trace, const plant_sim::LogProfile& log,
+                        const RunLimits& limits);
+
+}  // namespace bench

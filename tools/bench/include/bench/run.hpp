@@ -1,0 +1,52 @@
+// One bench run: a scenario's log through the firmware on the virtual sawmill, set up
+// over the operator link the way a user would, from START to the return after the tail
+// stop, with its trace and metrics.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bench/metrics.hpp"
+#include "plant_sim/scenario.hpp"
+
+namespace bench {
+
+enum class Controller { self_tuning, fixed_pid, constant_feed, paper_literal };
+
+std::optional<Controller> parse_controller(std::string_view name);
+const char* name(Controller c);
+inline constexpr Controller kControllers[] = {Controller::self_tuning, Controller::fixed_pid,
+                                              Controller::constant_feed, Controller::paper_literal};
+
+// One row per 40 ms tick: the firmware's telemetry and the plant's true values then.
+struct TraceRow {
+  double time_s;
+  std::string state;
+  double position_m, feed_m_min, load_current_a, setpoint_a, kj_estimate_a_per_rpm;
+  double p0, p1, p2;
+  std::uint32_t faults;
+  double true_x_m, true_feed_m_min, true_load_current_a, true_kj_a_per_rpm;
+};
+
+struct RunResult {
+  std::string error;      // a set-up failure; empty when the run happened
+  bool returned = false;  // the cycle came back to the entry point after the tail stop
+  Metrics metrics;
+  RunLimits limits{};
+  double constant_feed_m_min = 0.0;  // the constant-feed controller's feed
+  std::vector<std::string> faults;   // latched at the end
+  bool stopping_fault = false;       // one of them stops the cut (not a warning)
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  std::vector<TraceRow> trace;
+};
+
+// `settings` are extra operator-link lines (e.g. "SET control_weight 0.2"), sent after the
+// controller's own.
+RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controller,
+                       bool keep_trace = true, const std::vector<std::string>& settings = {});
+
+}  // namespace bench

@@ -1,0 +1,121 @@
+#include "bench/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bench {
+namespace {
+
+double oracle_speed_m_s(const plant_sim::LogProfile& log, const RunLimits& l, double x) {
+  if (x < l.entry_length_m) {
+    return l.entry_speed_m_min / 60.0;
+  }
+  const double max_m_s = l.max_feed_m_min / 60.0;
+  const double kj = log.kj_a_per_rpm(x);
+  return kj > 0.0 ? std::min(max_m_s, kFeedPerRpmMS * l.current_limit_a / kj) : max_m_s;
+}
+
+// Weighted RMS accumulator.
+struct Rms {
+  double sum = 0.0;
+  double weight = 0.0;
+  void add(double value, double w) {
+    sum += value * value * w;
+    weight += w;
+  }
+  double value() const { return weight > 0.0 ? std::sqrt(sum / weight) : 0.0; }
+};
+
+}  // namespace
+
+double oracle_cut_time_s(const plant_sim::LogProfile& log, const RunLimits& limits) {
+  // Midpoint rule at 0.1 mm: the speed has steps at the entry length and the knot
+  // edges, which this resolves to well under a millisecond.
+  constexpr double kStepM = 1e-4;
+  const auto steps = static_cast<long>(std::ceil(log.length_m() / kStepM));
+  const double dx = log.length_m() / static_cast<double>(steps);
+  double t = 0.0;
+  for (long i = 0; i < steps; ++i) {
+    t += dx / oracle_speed_m_s(log, limits, (static_cast<double>(i) + 0.5) * dx);
+  }
+  return t;
+}
+
+double constant_feed_m_min(const plant_sim::LogProfile& log, const RunLimits& limits) {
+  const double kj = log.max_kj_a_per_rpm(false);
+  return std::min(limits.max_feed_m_min, kFeedPerRpmMS * limits.current_limit_a / kj * 60.0);
+}
+
+Metrics compute_metrics(const std::vector<Sample>& trace, const plant_sim::LogProfile& log,
+                        const RunLimits& limits) {
+  Metrics m;
+  m.oracle_cut_time_s = oracle_cut_time_s(log, limits);
+  const double length = log.length_m();
+  // The cut: from the first sample at or past the face to the first at or past the end.
+  std::size_t start = trace.size();
+  std::size_t end = trace.size();
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    if (start == trace.size() && trace[i].x_m >= 0.0) {
+      start = i;
+    }
+    if (start != trace.size() && trace[i].x_m >= length) {
+      end = i;
+      break;
+    }
+  }
+  if (start == trace.size()) {
+    return m;
+  }
+  m.cut_complete = end != trace.size();
+  const std::size_t last = m.cut_complete ? end : trace.size() - 1;
+  // Interpolate the crossing instants between samples.
+  const auto crossing = [&](std::size_t i, double level) {
+    if (i == 0 || trace[i].x_m == trace[i - 1].x_m) {
+      return trace[i].time_s;
+    }
+    const double f = (level - trace[i - 1].x_m) / (trace[i].x_m - trace[i - 1].x_m);
+    return trace[i - 1].time_s + f * (trace[i].time_s - trace[i - 1].time_s);
+  };
+  const double t0 = crossing(start, 0.0);
+  if (m.cut_complete) {
+    m.cut_time_s = crossing(end, length) - t0;
+    m.throughput_ratio = m.oracle_cut_time_s / m.cut_time_s;
+    m.mean_feed_m_min = length / m.cut_time_s * 60.0;
+  }
+  // Over x in [entry + 0.2, length - 0.1], each sample weighted by the distance it moved.
+  const double from = limits.entry_length_m + 0.2;
+  const double to = length - 0.1;
+  Rms current;
+  Rms kj;
+  for (std::size_t i = start; i <= last; ++i) {
+    const Sample& s = trace[i];
+    m.current_peak_a = std::max(m.current_peak_a, s.load_current_a);
+    if (i > start) {
+      const double dt = s.time_s - trace[i - 1].time_s;
+      m.overcurrent_a_s += std::max(0.0, s.load_current_a - limits.current_limit_a) * dt;
+      const double dx = s.x_m - trace[i - 1].x_m;
+      if (dx > 0.0 && s.x_m >= from && s.x_m <= to) {
+        current.add(s.load_current_a - limits.current_limit_a, dx);
+        if (s.kj_true_a_per_rpm > 0.0) {
+          kj.add(s.kj_estimate_a_per_rpm / s.kj_true_a_per_rpm - 1.0, dx);
+        }
+      }
+    }
+  }
+  m.current_rms_error_a = current.value();
+  m.kj_rms_rel_error = kj.value();
+  // Overtravel: how far past the end before the carriage first stands still.
+  if (m.cut_complete) {
+    double furthest = length;
+    for (std::size_t i = end; i < trace.size(); ++i) {
+      furthest = std::max(furthest, trace[i].x_m);
+      if (std::abs(trace[i].feed_m_s) < 1e-4) {
+        break;
+      }
+    }
+    m.overtravel_m = furthest - length;
+  }
+  return m;
+}
+
+}  // namespace bench

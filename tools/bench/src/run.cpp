@@ -1,0 +1,180 @@
+#include "bench/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "bench/simulated_saw.hpp"
+#include "firmware/faults.hpp"
+
+namespace bench {
+namespace {
+
+// "OK name=value unit" -> value.
+std::optional<double> get_parameter(SimulatedSaw& saw, const std::string& name) {
+  const std::string reply = saw.command("GET " + name);
+  const auto eq = reply.find('=');
+  if (reply.rfind("OK ", 0) != 0 || eq == std::string::npos) {
+    return std::nullopt;
+  }
+  return std::stod(reply.substr(eq + 1));
+}
+
+std::string number(double v) {
+  std::ostringstream out;
+  out.precision(7);
+  out << v;
+  return out.str();
+}
+
+bool parse_telemetry(const std::string& line, TraceRow& row) {
+  std::istringstream in(line);
+  std::string tag;
+  double time_ms = 0.0;
+  std::string faults_hex;
+  in >> tag >> time_ms >> row.state >> row.position_m >> row.feed_m_min >> row.load_current_a >>
+      row.setpoint_a >> row.kj_estimate_a_per_rpm >> row.p0 >> row.p1 >> row.p2 >> faults_hex;
+  if (!in || tag != "T") {
+    return false;
+  }
+  row.time_s = time_ms / 1000.0;
+  row.faults = static_cast<std::uint32_t>(std::stoul(faults_hex, nullptr, 16));
+  return true;
+}
+
+// The settings that make each controller, over the link as an operator would type them.
+std::vector<std::string> controller_setup(Controller c, const plant_sim::Scenario& s,
+                                          double constant_feed) {
+  switch (c) {
+    case Controller::self_tuning:
+      return {};
+    case Controller::fixed_pid:
+      // K_j frozen at a mid-range log's: 30 cm, hardness 1, on this saw.
+      return {"SET fixed_kj_a_per_rpm " + number(s.saw.load_coefficient_a_per_rpm_cm * 30.0)};
+    case Controller::constant_feed:
+      return {"SET monitor_feed_m_min " + number(constant_feed), "MONITOR ON"};
+    case Controller::paper_literal:
+      // Let the erratum's small K_j through instead of clamping it at kj_min.
+      return {"SET kj_min_a_per_rpm 0.0005", "SET paper_literal_model 1"};
+  }
+  return {};
+}
+
+}  // namespace
+
+std::optional<Controller> parse_controller(std::string_view n) {
+  for (Controller c : kControllers) {
+    if (n == name(c)) {
+      return c;
+    }
+  }
+  return std::nullopt;
+}
+
+const char* name(Controller c) {
+  switch (c) {
+    case Controller::self_tuning:
+      return "self-tuning";
+    case Controller::fixed_pid:
+      return "fixed-pid";
+    case Controller::constant_feed:
+      return "constant-feed";
+    case Controller::paper_literal:
+      return "paper-literal";
+  }
+  return "?";
+}
+
+RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controller, bool keep_trace,
+                       const std::vector<std::string>& settings) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  RunResult r;
+  SimulatedSaw saw(scenario);
+  saw.keep_telemetry(false);
+  const plant_sim::LogProfile& log = saw.plant().log();
+  if (saw.boot() != hal::Status::ok || saw.command("COMPUTER") != "OK") {
+    r.error = "the firmware did not start";
+    return r;
+  }
+  saw.run_for_ms(50);
+  // This saw's values, then the controller's own settings.
+  std::vector<std::string> setup = {
+      "SET current_setpoint_a " + number(scenario.saw.current_limit_a),
+      "SET no_load_current_a " + number(scenario.saw.no_load_current_a),
+      "SET load_time_constant_s " + number(scenario.saw.load_time_constant_s)};
+  const auto entry = get_parameter(saw, "entry_feed_m_min");
+  const auto entry_length = get_parameter(saw, "entry_length_m");
+  const auto max_feed = get_parameter(saw, "max_cut_feed_m_min");
+  if (!entry || !entry_length || !max_feed) {
+    r.error = "the firmware did not report its feed limits";
+    return r;
+  }
+  r.limits = {*entry, *entry_length, *max_feed, scenario.saw.current_limit_a};
+  r.constant_feed_m_min = constant_feed_m_min(log, r.limits);
+  for (const auto& line : controller_setup(controller, scenario, r.constant_feed_m_min)) {
+    setup.push_back(line);
+  }
+  setup.insert(setup.end(), settings.begin(), settings.end());
+  setup.push_back("TELEMETRY ON");
+  setup.push_back("LOADED");
+  for (const auto& line : setup) {
+    const std::string reply = saw.command(line);
+    if (reply.rfind("OK", 0) != 0) {
+      r.error = "'" + line + "' was refused: " + reply;
+      return r;
+    }
+  }
+
+  std::vector<Sample> samples;
+  samples.reserve(static_cast<std::size_t>(60000));
+  double kj_estimate = 0.0;
+  const double start_s = saw.plant().truth().time_s;
+  saw.on_step([&] {
+    const auto& t = saw.plant().truth();
+    for (const auto& line : saw.take_telemetry()) {
+      TraceRow row{};
+      if (!parse_telemetry(line, row)) {
+        continue;
+      }
+      kj_estimate = row.kj_estimate_a_per_rpm;
+      if (keep_trace) {
+        row.true_x_m = t.cut_position_m;
+        row.true_feed_m_min = t.feed_m_min;
+        row.true_load_current_a = t.load_current_a;
+        row.true_kj_a_per_rpm = t.kj_a_per_rpm;
+        r.trace.push_back(row);
+      }
+    }
+    samples.push_back({t.time_s, t.cut_position_m, t.load_current_a, t.feed_m_min / 60.0,
+                       t.kj_a_per_rpm, kj_estimate});
+  });
+  if (saw.command("START") != "OK") {
+    r.error = "START was refused";
+    return r;
+  }
+  // Generous: four times the physical limit, plus the approach and the return.
+  const double budget_s = 4.0 * oracle_cut_time_s(log, r.limits) + 60.0;
+  const auto stopped = [&] {
+    const auto s = saw.state();
+    return s == firmware::CycleState::set_next_board || s == firmware::CycleState::stopped ||
+           s == firmware::CycleState::backup;
+  };
+  saw.run_until(stopped, budget_s);
+  r.returned = saw.state() == firmware::CycleState::set_next_board;
+  saw.on_step(nullptr);
+  const std::uint32_t latched = saw.firmware().status().faults;
+  for (int f = 0; f < firmware::kFaultCount; ++f) {
+    if ((latched & (1U << static_cast<unsigned>(f))) != 0U) {
+      r.faults.emplace_back(firmware::kFaults[f].name);
+      r.stopping_fault =
+          r.stopping_fault || firmware::kFaults[f].reaction != firmware::Reaction::warn;
+    }
+  }
+  r.metrics = compute_metrics(samples, log, r.limits);
+  r.sim_time_s = saw.plant().truth().time_s - start_s;
+  r.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+}  // namespace bench
