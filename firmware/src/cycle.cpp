@@ -168,7 +168,9 @@ void CarriageCycle::step_approach(const CycleInputs& in, const Config& c, CycleO
   // a T_N and needs about 4 T_N more to settle, so it arrives at the cam at the
   // entry feed, not above it.
   constexpr float kSettleM = 0.10F;
-  const float lag_m = control::abs(in.speed_rpm) * k1 * c.speed_loop_time_constant_s;
+  // The lag of a planned move: the reference prefilter, then the speed loop.
+  const float lag_m =
+      control::abs(in.speed_rpm) * k1 * (c.speed_reference_filter_s + c.speed_loop_time_constant_s);
   const float to_cam = c.loading_to_entry_m - c.cam_half_width_m - kSettleM - in.position_m - lag_m;
   const float profile = approach_speed_rpm(to_cam, entry_rpm, c.acceleration_m_s2 / k1, k1);
   out.target_rpm = control::min(rpm_from_m_min(c.approach_feed_m_min, k1), profile);
@@ -258,7 +260,9 @@ void CarriageCycle::step_return(const CycleInputs& in, const Config& c, bool sti
   }
   // The carriage trails its reference by the speed loop's lag T_N, so that much
   // travel is planned in before the deceleration.
-  const float lag_m = control::abs(in.speed_rpm) * k1 * c.speed_loop_time_constant_s;
+  // The lag of a planned move: the reference prefilter, then the speed loop.
+  const float lag_m =
+      control::abs(in.speed_rpm) * k1 * (c.speed_reference_filter_s + c.speed_loop_time_constant_s);
   const float to_cam = in.position_m - (cam_m + c.cam_half_width_m) - lag_m;
   const float profile = approach_speed_rpm(to_cam, rpm_from_m_min(c.creep_feed_m_min, k1),
                                            c.acceleration_m_s2 / k1, k1);

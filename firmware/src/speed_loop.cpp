@@ -207,9 +207,14 @@ void Firmware::apply_outputs(const CycleOutputs& out, const FastInputs& in) {
     reference = control::min(reference, cap);
     ramp_.set(reference);
   }
-  // The prefilter 1/(tau s + 1) with tau = tau_n cancels the PI's zero, so the closed
-  // speed loop is the first-order lag the tuner's model assumes (docs/firmware.md).
-  const float tau = c.speed_reference_filter_s;
+  // The prefilter 1/(tau s + 1), tau = tau_n, cancels the PI's zero: the carriage then
+  // follows a planned move (approach, entry, returns) without overshoot, so the entry
+  // feed limit holds at the carriage and the cams are met. In the cut and the tail stop
+  // it is off: the load loop needs the fast reference response (docs/firmware.md).
+  const CycleState s = cycle_.state();
+  const bool planned_move = s == CycleState::approach || s == CycleState::entry ||
+                            s == CycleState::return_to_entry || s == CycleState::return_to_loading;
+  const float tau = planned_move ? c.speed_reference_filter_s : 0.0F;
   filtered_reference_rpm_ =
       tau > 0.0F ? filtered_reference_rpm_ +
                        (1.0F - control::exp(-kDt / tau)) * (reference - filtered_reference_rpm_)

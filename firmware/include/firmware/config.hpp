@@ -17,7 +17,7 @@ struct Config {
   float entry_length_m = 0.15F;      // how far the blade goes in at entry feed
   float min_cut_feed_m_min = 3.0F;   // floor while cutting
   float max_cut_feed_m_min = 80.0F;
-  float feed_rise_m_min_per_s = 60.0F;   // recovery rate of the feed (1 m/s^2)
+  float feed_rise_m_min_per_s = 120.0F;  // recovery rate of the feed (2 m/s^2)
   float feed_fall_m_min_per_s = 150.0F;  // back-off rate, faster (2.5 m/s^2)
   float feed_override_percent = 100.0F;  // operator override, can only lower the feed
   float monitor_only = 0.0F;             // 1: fixed feed, control loop open
@@ -27,7 +27,7 @@ struct Config {
   float approach_feed_m_min = 40.0F;
   float return_feed_m_min = 60.0F;
   float creep_feed_m_min = 4.0F;  // final approach to a cam
-  float acceleration_m_s2 = 1.5F;
+  float acceleration_m_s2 = 2.0F;
   float braking_m_s2 = 2.5F;  // tail stop, immediate stop, feed back-off
 
   // Identification (docs/identification.md).
@@ -45,15 +45,15 @@ struct Config {
   float control_weight = 0.5F;         // r, per-unit
   float fixed_kj_a_per_rpm = 0.0F;     // > 0: tune for this K_j, not the estimate (no adaptation)
   float horizon_samples = 40.0F;
-  float speed_loop_time_constant_s = 0.085F;  // T_N of the closed speed loop, measured
-  float speed_loop_gain = 1.0F;               // K_N
-  float current_base_a = 35.9F;               // 1 pu: saw motor rated current
-  float speed_base_rpm = 1500.0F;             // 1 pu: DC motor rated speed
+  float speed_loop_time_constant_s = 0.03F;  // T_N of the closed speed loop, measured
+  float speed_loop_gain = 1.0F;              // K_N
+  float current_base_a = 35.9F;              // 1 pu: saw motor rated current
+  float speed_base_rpm = 1500.0F;            // 1 pu: DC motor rated speed
 
   // Speed loop (5 ms PI), designed for the drive in docs/plant.md.
-  float speed_pi_gain_a_per_rpm = 0.75F;
+  float speed_pi_gain_a_per_rpm = 1.0F;
   float speed_pi_integral_time_s = 0.084F;
-  float speed_reference_filter_s = 0.084F;  // cancels the PI zero: a first-order loop
+  float speed_reference_filter_s = 0.084F;  // planned moves only: cancels the PI zero
   float armature_current_limit_a = 80.0F;
 
   // Protection.
