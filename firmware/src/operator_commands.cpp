@@ -134,7 +134,8 @@ void Firmware::handle_set(const char* name, std::size_t name_length, const char*
                                       : "inconsistent with the other feeds");
     return;
   }
-  if (p.takes == Takes::retune) {
+  // The same value again needs no rebuild: the table in use is already built for it.
+  if (p.takes == Takes::retune && candidate.*p.field != bg_config_.*p.field) {
     // Build the spare tuner; only a table that builds replaces the one in use.
     const std::uint32_t spare = 1U - active_tuner_.load(std::memory_order_acquire);
     if (tuners_[spare].configure(tuner_config(candidate)) != control::TunerError::none) {

@@ -43,7 +43,7 @@ TEST(SimDigitalOutput, EventsAreRecordedInOrderWithTheirTimes) {
   b.advance(hal::Duration::milliseconds(10));
   b.drive_forward().set_active();  // no change, no event
   b.drive_reference().write(2100);
-  b.advance(hal::Duration::microseconds(300));
+  b.advance(hal::Duration::microseconds(1500));
   b.drive_forward().set_inactive();
   const auto& e = b.output_events();
   ASSERT_EQ(e.size(), 3U);
@@ -53,7 +53,7 @@ TEST(SimDigitalOutput, EventsAreRecordedInOrderWithTheirTimes) {
   EXPECT_EQ(e[1].counts, 2100);
   EXPECT_EQ(e[1].at.since_boot(), hal::Duration::milliseconds(15));
   EXPECT_EQ(e[2].level, Level::low);
-  EXPECT_EQ(e[2].at.since_boot(), hal::Duration::microseconds(15300));
+  EXPECT_EQ(e[2].at.since_boot(), hal::Duration::microseconds(16500));
   for (std::size_t i = 1; i < e.size(); ++i) {
     EXPECT_LE(e[i - 1].at, e[i].at);
   }

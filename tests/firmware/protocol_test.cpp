@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "firmware/parameter_table.hpp"
@@ -55,10 +56,29 @@ TEST_F(Protocol, GetSetAndTheirErrors) {
   EXPECT_EQ(sim_.command("GET"), "ERR 6 wrong number of arguments");
 }
 
+// The load PID's p0 in use 1 m into the paper's log (from telemetry), after a setting.
+double p0_one_metre_in(const std::string& setting) {
+  saw::test::SimFirmware sim(saw::test::paper_scenario());
+  sim.ready_to_start();
+  EXPECT_EQ(sim.command(setting).rfind("OK", 0), 0U) << setting;
+  EXPECT_EQ(sim.command("TELEMETRY ON"), "OK telemetry on");
+  EXPECT_EQ(sim.command("START"), "OK");
+  EXPECT_TRUE(sim.run_until([&] { return sim.plant().truth().cut_position_m > 1.0; }, 30.0));
+  std::istringstream line(sim.telemetry().back());
+  std::string field;
+  for (int i = 0; i < 9; ++i) {  // T time state position feed I setpoint K_j p0
+    line >> field;
+  }
+  return std::stod(field);
+}
+
 TEST_F(Protocol, ATuningParameterRebuildsTheTuner) {
-  EXPECT_EQ(sim_.command("SET control_weight 0.8"), "OK control_weight=0.8");
   EXPECT_EQ(sim_.command("SET horizon_samples 60"), "OK horizon_samples=60");
   EXPECT_EQ(sim_.command("GET horizon_samples"), "OK horizon_samples=60 ticks");
+  const double p0 = p0_one_metre_in("PING");
+  EXPECT_EQ(p0_one_metre_in("SET control_weight 0.5"), p0);  // the default again
+  // Ten times the control weight: a much gentler PID, from the table rebuilt for it.
+  EXPECT_LT(p0_one_metre_in("SET control_weight 5"), 0.7 * p0);
 }
 
 TEST_F(Protocol, ParamsListsEveryParameterWithUnitAndLimits) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -47,6 +48,31 @@ TEST(CarriageDrive, CurrentLoopLagIsTwiceTds) {
     }
   }
   EXPECT_NEAR(t63, lag, 0.02 * lag);
+}
+
+// The Sawmill steps the drive at plant_sim::kStepS. Against a 50x finer step, the speed
+// trajectory after a current step (the fastest thing the speed loop sees) differs by under
+// 1 % of its peak: about a half-step time shift, 0.25 ms in a 5 ms control period.
+TEST(CarriageDrive, ThePlantStepIsFineEnough) {
+  constexpr double kFineS = 1e-5;
+  constexpr double kCoarseS = 5e-4;
+  constexpr int kRatio = 50;
+  const auto reference = [](double t_s) { return forward(t_s < 0.05 ? 30.0 : 5.0); };
+  CarriageDrive fine(DriveParameters{});
+  CarriageDrive coarse(DriveParameters{});
+  double peak_rpm = 0.0;
+  double worst_rpm = 0.0;
+  for (int k = 0; k < 400; ++k) {  // 0.2 s
+    const double t_s = k * kCoarseS;
+    coarse.step(kCoarseS, reference(t_s), 600.0, kMassKg);
+    for (int i = 0; i < kRatio; ++i) {
+      fine.step(kFineS, reference(t_s + i * kFineS), 600.0, kMassKg);
+    }
+    peak_rpm = std::max(peak_rpm, fine.state().speed_rpm);
+    worst_rpm = std::max(worst_rpm, std::abs(coarse.state().speed_rpm - fine.state().speed_rpm));
+  }
+  ASSERT_GT(peak_rpm, 20.0);
+  EXPECT_LT(worst_rpm, 0.01 * peak_rpm) << "peak " << peak_rpm;
 }
 
 TEST(CarriageDrive, AcceleratesInTheSelectedDirectionOnly) {

@@ -63,6 +63,9 @@ plant_sim::ComputerCommands SimBoard::plant_commands() const {
   return c;
 }
 
+static_assert(kPlantStep == hal::Duration::microseconds(plant_sim::kStepUs),
+              "the board's clock and the plant step together");
+
 void SimBoard::advance(hal::Duration duration) {
   const std::int64_t steps = duration / kPlantStep;
   for (std::int64_t i = 0; i < steps; ++i) {

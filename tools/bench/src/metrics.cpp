@@ -29,14 +29,26 @@ struct Rms {
 }  // namespace
 
 double oracle_cut_time_s(const plant_sim::LogProfile& log, const RunLimits& limits) {
-  // Midpoint rule at 0.1 mm: the speed has steps at the entry length and the knot
-  // edges, which this resolves to well under a millisecond.
-  constexpr double kStepM = 1e-4;
-  const auto steps = static_cast<long>(std::ceil(log.length_m() / kStepM));
-  const double dx = log.length_m() / static_cast<double>(steps);
+  // 1/v steps at the entry length and the knot edges, so those are pieces of their own;
+  // inside a piece it is smooth but for the kink where the feed limit takes over, and
+  // the midpoint rule at 1 mm or finer is exact to well under a millisecond there.
+  std::vector<double> edges = log.breakpoints_m();
+  if (limits.entry_length_m > 0.0 && limits.entry_length_m < log.length_m()) {
+    edges.push_back(limits.entry_length_m);
+    std::sort(edges.begin(), edges.end());
+  }
+  constexpr double kStepM = 1e-3;
   double t = 0.0;
-  for (long i = 0; i < steps; ++i) {
-    t += dx / oracle_speed_m_s(log, limits, (static_cast<double>(i) + 0.5) * dx);
+  for (std::size_t k = 1; k < edges.size(); ++k) {
+    const double width = edges[k] - edges[k - 1];
+    if (width <= 0.0) {
+      continue;
+    }
+    const auto steps = static_cast<long>(std::ceil(width / kStepM));
+    const double dx = width / static_cast<double>(steps);
+    for (long i = 0; i < steps; ++i) {
+      t += dx / oracle_speed_m_s(log, limits, edges[k - 1] + (static_cast<double>(i) + 0.5) * dx);
+    }
   }
   return t;
 }

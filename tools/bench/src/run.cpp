@@ -1,5 +1,6 @@
 #include "bench/run.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -27,18 +28,42 @@ std::string number(double v) {
   return out.str();
 }
 
+// "T time_ms state position feed I setpoint K_j p0 p1 p2 faults_hex" (docs/protocol.md).
+// from_chars, not a stream: this runs 25 times a simulated second.
 bool parse_telemetry(const std::string& line, TraceRow& row) {
-  std::istringstream in(line);
-  std::string tag;
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  const auto word = [&]() -> std::string_view {
+    while (p < end && *p == ' ') {
+      ++p;
+    }
+    const char* const start = p;
+    while (p < end && *p != ' ') {
+      ++p;
+    }
+    return {start, static_cast<std::size_t>(p - start)};
+  };
+  const auto number = [&](double& out) {
+    const std::string_view w = word();
+    return !w.empty() &&
+           std::from_chars(w.data(), w.data() + w.size(), out).ptr == w.data() + w.size();
+  };
   double time_ms = 0.0;
-  std::string faults_hex;
-  in >> tag >> time_ms >> row.state >> row.position_m >> row.feed_m_min >> row.load_current_a >>
-      row.setpoint_a >> row.kj_estimate_a_per_rpm >> row.p0 >> row.p1 >> row.p2 >> faults_hex;
-  if (!in || tag != "T") {
+  if (word() != "T" || !number(time_ms)) {
+    return false;
+  }
+  row.state = std::string(word());
+  if (!number(row.position_m) || !number(row.feed_m_min) || !number(row.load_current_a) ||
+      !number(row.setpoint_a) || !number(row.kj_estimate_a_per_rpm) || !number(row.p0) ||
+      !number(row.p1) || !number(row.p2)) {
+    return false;
+  }
+  const std::string_view hex = word();
+  if (hex.empty() || std::from_chars(hex.data(), hex.data() + hex.size(), row.faults, 16).ptr !=
+                         hex.data() + hex.size()) {
     return false;
   }
   row.time_s = time_ms / 1000.0;
-  row.faults = static_cast<std::uint32_t>(std::stoul(faults_hex, nullptr, 16));
   return true;
 }
 

@@ -73,6 +73,25 @@ double LogProfile::max_kj_a_per_rpm(bool with_knots) const {
   return best;
 }
 
+std::vector<double> LogProfile::breakpoints_m() const {
+  std::vector<double> x = {0.0, log_.length_m};
+  const auto add = [&](double at) {
+    if (at > 0.0 && at < log_.length_m) {
+      x.push_back(at);
+    }
+  };
+  for (const Knot& k : log_.knots) {
+    add(k.at_m);
+    add(k.at_m + k.length_m);
+  }
+  for (const HardnessPoint& p : log_.hardness_profile) {
+    add(p.at_m);
+  }
+  std::sort(x.begin(), x.end());
+  x.erase(std::unique(x.begin(), x.end()), x.end());
+  return x;
+}
+
 double LogProfile::volume_m3() const {
   const double r1 = log_.entry_diameter_cm / 200.0;
   const double r2 = log_.exit_diameter_cm / 200.0;

@@ -1,5 +1,5 @@
 // The virtual sawmill: one scenario's log on the carriage, the DC drive, the saw load,
-// the analog backup and the sensors, stepped at a fixed 0.1 ms. Signals are in physical
+// the analog backup and the sensors, stepped at a fixed 0.5 ms. Signals are in physical
 // units; the simulated board turns them into counts and levels.
 #pragma once
 
@@ -12,8 +12,10 @@
 
 namespace plant_sim {
 
-inline constexpr double kStepS = 1e-4;
-inline constexpr std::int64_t kStepUs = 100;
+// 0.5 ms: a tenth of the 5 ms control period and under a tenth of every plant time constant
+// but the tachometer's RC filter, whose decay is exact (docs/plant.md).
+inline constexpr std::int64_t kStepUs = 500;
+inline constexpr double kStepS = static_cast<double>(kStepUs) * 1e-6;
 
 struct AnalogBackupParameters {
   // The original analog speed regulator, a type-II PI on the same drive (docs/plant.md).

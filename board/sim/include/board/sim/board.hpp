@@ -19,7 +19,7 @@ static_assert(kLoadLoopPeriod == 8 * kSpeedLoopPeriod, "the 40 ms loop is every 
 inline constexpr int kSpeedLoopPriority = 0;  // lower number preempts
 inline constexpr int kLoadLoopPriority = 1;
 // The plant advances in steps of this size; timer periods must be whole multiples.
-inline constexpr hal::Duration kPlantStep = hal::Duration::microseconds(100);
+inline constexpr hal::Duration kPlantStep = hal::Duration::microseconds(500);
 static_assert(kSpeedLoopPeriod % kPlantStep == hal::Duration{}, "5 ms is whole plant steps");
 
 // 12-bit converters.
