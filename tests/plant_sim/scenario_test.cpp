@@ -126,6 +126,8 @@ const Mutation kMutations[] = {
     {"sensors.seed", [](J& j) { j["sensors"]["seed"] = -1; }},
     {"sensors.seed", [](J& j) { j["sensors"]["seed"] = 1.5; }},
     {"sensors.seed", [](J& j) { j["sensors"].erase("seed"); }},
+    {"expected_faults", [](J& j) { j["expected_faults"] = "overcurrent"; }},
+    {"expected_faults[1]", [](J& j) { j["expected_faults"] = {"overcurrent", 3}; }},
     {"(top level)", [](J& j) { j = J::array(); }},
 };
 
@@ -141,6 +143,11 @@ TEST(ScenarioLoader, OptionalFieldsAreOptionalAndProfilesLoad) {
   EXPECT_TRUE(load.scenario->log.knots.empty());
   ASSERT_EQ(load.scenario->log.hardness_profile.size(), 3U);
   EXPECT_DOUBLE_EQ(load.scenario->log.hardness_profile[1].factor, 1.3);
+  EXPECT_TRUE(load.scenario->expected_faults.empty());
+  j["expected_faults"] = {"overcurrent"};
+  const auto provoking = plant_sim::parse_scenario(j.dump());
+  ASSERT_TRUE(provoking.scenario) << provoking.error;
+  EXPECT_EQ(provoking.scenario->expected_faults, std::vector<std::string>{"overcurrent"});
 }
 
 }  // namespace

@@ -2,7 +2,16 @@
 # metrics against the physical limit, and the saw-bench command.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
-add_library(bench_core STATIC src/simulated_saw.cpp src/metrics.cpp src/run.cpp)
+add_library(bench_core STATIC
+  src/simulated_saw.cpp src/metrics.cpp src/run.cpp
+  src/cli.cpp src/outputs.cpp src/population.cpp)
 target_include_directories(bench_core PUBLIC include)
-target_link_libraries(bench_core PUBLIC firmware board_sim plant_sim)
+target_link_libraries(bench_core PUBLIC firmware board_sim plant_sim
+  nlohmann_json::nlohmann_json Threads::Threads)
 saw_set_warnings(bench_core)
+
+add_executable(saw-bench src/main.cpp)
+target_link_libraries(saw-bench PRIVATE bench_core)
+# The population's saw is the paper's, read from the project's copy of its scenario.
+target_compile_definitions(saw-bench PRIVATE SAW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+saw_set_warnings(saw-bench)

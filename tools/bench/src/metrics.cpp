@@ -6,15 +6,6 @@
 namespace bench {
 namespace {
 
-double oracle_speed_m_s(const plant_sim::LogProfile& log, const RunLimits& l, double x) {
-  if (x < l.entry_length_m) {
-    return l.entry_speed_m_min / 60.0;
-  }
-  const double max_m_s = l.max_feed_m_min / 60.0;
-  const double kj = log.kj_a_per_rpm(x);
-  return kj > 0.0 ? std::min(max_m_s, kFeedPerRpmMS * l.current_limit_a / kj) : max_m_s;
-}
-
 // Weighted RMS accumulator.
 struct Rms {
   double sum = 0.0;
@@ -27,6 +18,15 @@ struct Rms {
 };
 
 }  // namespace
+
+double oracle_speed_m_s(const plant_sim::LogProfile& log, const RunLimits& l, double x) {
+  if (x < l.entry_length_m) {
+    return l.entry_speed_m_min / 60.0;
+  }
+  const double max_m_s = l.max_feed_m_min / 60.0;
+  const double kj = log.kj_a_per_rpm(x);
+  return kj > 0.0 ? std::min(max_m_s, kFeedPerRpmMS * l.current_limit_a / kj) : max_m_s;
+}
 
 double oracle_cut_time_s(const plant_sim::LogProfile& log, const RunLimits& limits) {
   // 1/v steps at the entry length and the knot edges, so those are pieces of their own;

@@ -167,6 +167,9 @@ RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controlle
         row.true_feed_m_min = t.feed_m_min;
         row.true_load_current_a = t.load_current_a;
         row.true_kj_a_per_rpm = t.kj_a_per_rpm;
+        const bool in_log = t.cut_position_m >= 0.0 && t.cut_position_m <= log.length_m();
+        row.oracle_feed_m_min =
+            in_log ? 60.0 * oracle_speed_m_s(log, r.limits, t.cut_position_m) : 0.0;
         r.trace.push_back(row);
       }
     }

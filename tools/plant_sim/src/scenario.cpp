@@ -143,11 +143,29 @@ std::vector<Knot> knots(const json& log, double length_m) {
   return out;
 }
 
+std::vector<std::string> expected_faults(const json& root) {
+  std::vector<std::string> names;
+  if (!root.contains("expected_faults")) {
+    return names;
+  }
+  const json& list = root.at("expected_faults");
+  if (!list.is_array()) {
+    fail("expected_faults", "must be a list of fault names");
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!list[i].is_string() || list[i].get<std::string>().empty()) {
+      fail("expected_faults[" + std::to_string(i) + "]", "must be a fault name");
+    }
+    names.push_back(list[i].get<std::string>());
+  }
+  return names;
+}
+
 Scenario parse(const json& root) {
   if (!root.is_object()) {
     fail("(top level)", "must be an object");
   }
-  reject_unknown_keys(root, "", {"name", "description", "log", "saw", "sensors"});
+  reject_unknown_keys(root, "", {"name", "description", "log", "saw", "sensors", "expected_faults"});
   Scenario s;
   s.name = text_at(root, "name", true);
   s.description = text_at(root, "description", false);
@@ -181,6 +199,7 @@ Scenario parse(const json& root) {
     fail("sensors.seed", "must be a non-negative integer");
   }
   s.sensors.seed = seed.get<std::uint64_t>();
+  s.expected_faults = expected_faults(root);
   return s;
 }
 

@@ -41,6 +41,10 @@ struct Metrics {
   double overtravel_m = 0.0;
 };
 
+// The oracle's feed at x: the entry speed on [0, entry_length), elsewhere the feed that
+// holds the current limit on K_j(x), capped at the feed limit [m/s].
+double oracle_speed_m_s(const plant_sim::LogProfile& log, const RunLimits& limits, double x_m);
+
 // The physical limit for the entry rule and the feed limit: the integral over x of
 // dx / v(x), v = entry speed on [0, entry_length), elsewhere
 // min(max feed, K1 * current_limit / K_j(x)).

@@ -29,6 +29,7 @@ struct TraceRow {
   double p0, p1, p2;
   std::uint32_t faults;
   double true_x_m, true_feed_m_min, true_load_current_a, true_kj_a_per_rpm;
+  double oracle_feed_m_min;  // the physical limit's feed at true_x_m (0 outside the log)
 };
 
 struct RunResult {

@@ -48,6 +48,9 @@ struct Scenario {
   LogSpec log;
   SawSpec saw;
   SensorSpec sensors;
+  // Optional: the fault names (docs/firmware.md) this scenario provokes on purpose. The
+  // bench fails a run that latches any other stopping fault, or misses one of these.
+  std::vector<std::string> expected_faults;
 };
 
 // Either a scenario or a message that names the offending key, e.g.

@@ -1,0 +1,46 @@
+// The saw-bench command line: parsed into Options, or refused with a message. Kept apart
+// from main() so that every refusal is tested.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench/run.hpp"
+
+namespace bench {
+
+// Exit status of saw-bench.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitUsage = 2;      // unknown option or target, malformed scenario
+inline constexpr int kExitRunFailed = 3;  // an unprovoked fault, a missing expected one,
+                                          // a cycle that did not complete, unwritable output
+
+enum class Mode { single, population, help };
+
+struct Options {
+  Mode mode = Mode::single;
+  std::string scenario_path;
+  std::vector<Controller> controllers;  // one for a single run; any for a population
+  std::string out_dir;
+  std::string target = "host";
+  bool plot = true;
+  // Extra operator-link lines from --set name=value, sent after the controller's own.
+  std::vector<std::string> settings;
+  int population = 0;  // logs
+  std::uint64_t seed = 1;
+  int threads = 2;
+};
+
+struct ParsedCommandLine {
+  std::optional<Options> options;
+  std::string error;  // why not, for the usage message
+};
+
+// args excludes the program name.
+ParsedCommandLine parse_command_line(const std::vector<std::string>& args);
+
+const char* usage_text();
+
+}  // namespace bench

@@ -1,0 +1,152 @@
+#include "bench/cli.hpp"
+
+#include <charconv>
+#include <string_view>
+
+namespace bench {
+namespace {
+
+// --population and --seed take plain unsigned decimal numbers; "12x" and "-3" are refused.
+template <typename T>
+bool parse_unsigned(const std::string& text, T& out) {
+  if (text.empty() || text[0] == '-' || text[0] == '+') {
+    return false;
+  }
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+  return r.ec == std::errc{} && r.ptr == text.data() + text.size();
+}
+
+// "all", or a comma-separated list of controller names without repeats.
+bool parse_controllers(const std::string& text, std::vector<Controller>& out, std::string& error) {
+  out.clear();
+  if (text == "all") {
+    out.assign(std::begin(kControllers), std::end(kControllers));
+    return true;
+  }
+  std::string_view rest = text;
+  while (true) {
+    const auto comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    const auto c = parse_controller(item);
+    if (!c) {
+      error = "unknown controller '" + std::string(item) +
+              "' (self-tuning, fixed-pid, constant-feed, paper-literal or all)";
+      return false;
+    }
+    for (Controller seen : out) {
+      if (seen == *c) {
+        error = "controller '" + std::string(item) + "' given twice";
+        return false;
+      }
+    }
+    out.push_back(*c);
+    if (comma == std::string_view::npos) {
+      return true;
+    }
+    rest.remove_prefix(comma + 1);
+  }
+}
+
+}  // namespace
+
+const char* usage_text() {
+  return "usage: saw-bench --scenario FILE.json --controller C --out DIR [--target host]\n"
+         "                 [--no-plot] [--set name=value]...\n"
+         "       saw-bench --population N --seed S --controller C[,C...]|all --out DIR\n"
+         "                 [--threads T] [--set name=value]...\n"
+         "  C: self-tuning, fixed-pid, constant-feed, paper-literal\n"
+         "  --set sends 'SET name value' over the operator link after the controller's setup\n"
+         "exit status: 0 ok, 2 usage or malformed scenario, 3 run failed (docs/bench.md)\n";
+}
+
+ParsedCommandLine parse_command_line(const std::vector<std::string>& args) {
+  Options o;
+  std::string controllers;
+  bool have_seed = false;
+  const auto refuse = [](std::string why) { return ParsedCommandLine{std::nullopt, std::move(why)}; };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      o.mode = Mode::help;
+      return {o, {}};
+    }
+    if (a == "--no-plot") {
+      o.plot = false;
+      continue;
+    }
+    const bool takes_value = a == "--scenario" || a == "--controller" || a == "--out" ||
+                             a == "--target" || a == "--set" || a == "--population" ||
+                             a == "--seed" || a == "--threads";
+    if (!takes_value) {
+      return refuse("unknown option '" + a + "'");
+    }
+    if (i + 1 >= args.size() || args[i + 1].empty()) {
+      return refuse(a + " needs a value");
+    }
+    const std::string& v = args[++i];
+    if (a == "--scenario") {
+      o.scenario_path = v;
+    } else if (a == "--controller") {
+      controllers = v;
+    } else if (a == "--out") {
+      o.out_dir = v;
+    } else if (a == "--target") {
+      if (v != "host") {
+        return refuse("unknown target '" + v + "' (host; qemu is not built yet)");
+      }
+      o.target = v;
+    } else if (a == "--set") {
+      const auto eq = v.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == v.size() ||
+          v.find_first_of(" \t") != std::string::npos) {
+        return refuse("--set wants name=value, got '" + v + "'");
+      }
+      o.settings.push_back("SET " + v.substr(0, eq) + " " + v.substr(eq + 1));
+    } else if (a == "--population") {
+      if (!parse_unsigned(v, o.population) || o.population < 1) {
+        return refuse("--population wants a whole number of logs, got '" + v + "'");
+      }
+      o.mode = Mode::population;
+    } else if (a == "--seed") {
+      if (!parse_unsigned(v, o.seed)) {
+        return refuse("--seed wants a non-negative whole number, got '" + v + "'");
+      }
+      have_seed = true;
+    } else {  // --threads
+      if (!parse_unsigned(v, o.threads) || o.threads < 1 || o.threads > 64) {
+        return refuse("--threads wants 1 to 64, got '" + v + "'");
+      }
+    }
+  }
+  if (controllers.empty()) {
+    return refuse("--controller is required");
+  }
+  std::string error;
+  if (!parse_controllers(controllers, o.controllers, error)) {
+    return refuse(error);
+  }
+  if (o.out_dir.empty()) {
+    return refuse("--out is required");
+  }
+  if (o.mode == Mode::population) {
+    if (!o.scenario_path.empty()) {
+      return refuse("--population draws its own logs; it takes no --scenario");
+    }
+    if (!have_seed) {
+      return refuse("--population needs --seed, so that the logs can be drawn again");
+    }
+  } else {
+    if (o.scenario_path.empty()) {
+      return refuse("--scenario is required (or --population)");
+    }
+    if (o.controllers.size() != 1) {
+      return refuse("a scenario run takes one controller");
+    }
+    if (have_seed) {
+      return refuse("--seed is for --population; a scenario carries its own sensors.seed");
+    }
+  }
+  return {o, {}};
+}
+
+}  // namespace bench

@@ -1,0 +1,244 @@
+#include "bench/outputs.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "firmware/faults.hpp"
+
+namespace bench {
+namespace {
+
+bool is_fault_name(const std::string& n) {
+  for (int f = 0; f < firmware::kFaultCount; ++f) {
+    if (n == firmware::kFaults[f].name) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool contains(const std::vector<std::string>& list, const std::string& item) {
+  return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+bool is_stopping(const std::string& fault) {
+  for (int f = 0; f < firmware::kFaultCount; ++f) {
+    if (fault == firmware::kFaults[f].name) {
+      return firmware::kFaults[f].reaction != firmware::Reaction::warn;
+    }
+  }
+  return true;  // a name the firmware does not list is never benign
+}
+
+// gnuplot single-quoted string: a quote is doubled.
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char ch : text) {
+    out += ch;
+    if (ch == '\'') {
+      out += '\'';
+    }
+  }
+  return out + "'";
+}
+
+// POSIX shell single-quoted string: a quote closes, is escaped, and reopens.
+std::string shell_quoted(const std::string& text) {
+  std::string out = "'";
+  for (char ch : text) {
+    out += (ch == '\'') ? std::string("'\\''") : std::string(1, ch);
+  }
+  return out + "'";
+}
+
+}  // namespace
+
+std::string unknown_fault_names(const plant_sim::Scenario& s) {
+  std::string out;
+  for (const auto& n : s.expected_faults) {
+    if (!is_fault_name(n)) {
+      out += (out.empty() ? "" : ", ") + n;
+    }
+  }
+  return out;
+}
+
+std::string verdict(const RunResult& r, const plant_sim::Scenario& s) {
+  if (!r.error.empty()) {
+    return r.error;
+  }
+  for (const auto& f : r.faults) {
+    if (is_stopping(f) && !contains(s.expected_faults, f)) {
+      return "fault " + f + ", which the scenario does not provoke";
+    }
+  }
+  for (const auto& f : s.expected_faults) {
+    if (!contains(r.faults, f)) {
+      return "expected fault " + f + " did not happen";
+    }
+  }
+  if (s.expected_faults.empty()) {
+    if (!r.metrics.cut_complete) {
+      return "the cut did not reach the end of the log";
+    }
+    if (!r.returned) {
+      return "the carriage did not return to the entry point";
+    }
+  }
+  return {};
+}
+
+nlohmann::json summary_json(const RunResult& r, const plant_sim::Scenario& s, Controller c,
+                            const std::string& target) {
+  const Metrics& m = r.metrics;
+  nlohmann::json j;
+  j["scenario"] = s.name;
+  j["controller"] = name(c);
+  j["target"] = target;
+  j["entry_speed_m_min"] = r.limits.entry_speed_m_min;
+  j["entry_length_m"] = r.limits.entry_length_m;
+  j["max_feed_m_min"] = r.limits.max_feed_m_min;
+  j["current_limit_a"] = r.limits.current_limit_a;
+  if (c == Controller::constant_feed) {
+    j["constant_feed_m_min"] = r.constant_feed_m_min;
+  }
+  j["cut_complete"] = m.cut_complete;
+  j["returned"] = r.returned;
+  j["cut_time_s"] = m.cut_time_s;
+  j["oracle_cut_time_s"] = m.oracle_cut_time_s;
+  j["throughput_ratio"] = m.throughput_ratio;
+  j["current_rms_error_a"] = m.current_rms_error_a;
+  j["current_peak_a"] = m.current_peak_a;
+  j["overcurrent_a_s"] = m.overcurrent_a_s;
+  j["kj_rms_rel_error"] = m.kj_rms_rel_error;
+  j["mean_feed_m_min"] = m.mean_feed_m_min;
+  j["overtravel_m"] = m.overtravel_m;
+  j["faults"] = r.faults;
+  j["expected_faults"] = s.expected_faults;
+  j["sim_time_s"] = r.sim_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  j["speed_x"] = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  const std::string why = verdict(r, s);
+  j["passed"] = why.empty();
+  if (!why.empty()) {
+    j["failure"] = why;
+  }
+  return j;
+}
+
+void write_trace_csv(const RunResult& r, std::ostream& out) {
+  out << "time_s,state,position_m,feed_m_min,load_current_a,setpoint_a,kj_estimate_a_per_rpm,"
+         "p0,p1,p2,faults_hex,true_x_m,true_feed_m_min,true_load_current_a,true_kj_a_per_rpm,oracle_feed_m_min\n";
+  char faults[16];
+  for (const TraceRow& t : r.trace) {
+    std::snprintf(faults, sizeof faults, "%x", static_cast<unsigned>(t.faults));
+    out << t.time_s << ',' << t.state << ',' << t.position_m << ',' << t.feed_m_min << ','
+        << t.load_current_a << ',' << t.setpoint_a << ',' << t.kj_estimate_a_per_rpm << ','
+        << t.p0 << ',' << t.p1 << ',' << t.p2 << ',' << faults << ',' << t.true_x_m << ','
+        << t.true_feed_m_min << ',' << t.true_load_current_a << ',' << t.true_kj_a_per_rpm
+        << ',' << t.oracle_feed_m_min << '\n';
+  }
+}
+
+std::string plot_script(const plant_sim::Scenario& s, Controller c, const RunLimits& limits,
+                        const std::string& dir) {
+  const double length = s.log.length_m;
+  std::ostringstream g;
+  g.precision(6);
+  g << "# Draws trace.png from trace.csv: saw-bench writes it, gnuplot runs it.\n"
+    << "set datafile separator ','\n"
+    << "set terminal pngcairo size 1100,1000 font 'Sans,10'\n"
+    << "set output " << quoted(dir + "/trace.png") << "\n"
+    << "data = " << quoted(dir + "/trace.csv") << "\n"
+    << "set multiplot layout 3,1 title " << quoted(s.name + ": " + name(c)) << "\n"
+    << "set xrange [-0.1:" << length + 0.15 << "]\n"
+    << "set grid\n"
+    << "set key at graph 0.995, graph 0.97 right top box opaque\n"
+    << "set lmargin 10\n"
+    << "# in the wood: the rows from entry to the tail stop\n"
+    << "cutting(x) = (strcol(2) eq 'entry' || strcol(2) eq 'cut' || strcol(2) eq 'tail_stop') "
+       "? x : NaN\n";
+  // The entry phase and the knots, shaded in every panel.
+  int id = 1;
+  g << "set object " << id++ << " rect from 0, graph 0 to " << limits.entry_length_m
+    << ", graph 1 fc rgb '#d8e4f0' fs solid 0.6 noborder behind\n";
+  g << "set label " << id << " 'entry' at " << limits.entry_length_m / 2.0
+    << ", graph 0.06 center\n";
+  for (const auto& k : s.log.knots) {
+    g << "set object " << ++id << " rect from " << k.at_m << ", graph 0 to "
+      << k.at_m + k.length_m << ", graph 1 fc rgb '#f3c9a0' fs solid 0.8 noborder behind\n";
+    g << "set label " << id << " sprintf('knot x%.1f', " << k.hardness << ") at "
+      << k.at_m + k.length_m << ", graph 0.93 offset 0.5,0\n";
+  }
+  g << "set ylabel 'saw load current I_A [A]'\n"
+    << "set format x ''\n"
+    << "plot data skip 1 using 12:(cutting($14)) with lines lw 1.5 lc rgb '#1f4e9a' title "
+       "'I_A (true)', \\\n"
+    << "     data skip 1 using 12:(cutting($5)) with lines lw 1 lc rgb '#7fa7d9' title "
+       "'I_A (measured, 40 ms mean)', \\\n"
+    << "     data skip 1 using 12:(cutting($6)) with lines lw 1.5 dt 2 lc rgb '#c0392b' title "
+       "'setpoint'\n"
+    << "set ylabel 'feed [m/min]'\n"
+    << "plot data skip 1 using 12:(cutting($16)) with lines lw 1 dt 2 lc rgb '#888888' title "
+       "'physical limit (oracle)', \\\n"
+    << "     data skip 1 using 12:(cutting($13)) with lines lw 1.5 lc rgb '#27804a' title "
+       "'feed'\n"
+    << "set ylabel 'K_j [A/rpm]'\n"
+    << "set xlabel 'position along the log x [m]'\n"
+    << "set format x '%g'\n"
+    << "plot data skip 1 using 12:(cutting($15)) with lines lw 1.5 lc rgb '#444444' title "
+       "'K_j (true)', \\\n"
+    << "     data skip 1 using 12:(cutting($7)) with lines lw 1.5 lc rgb '#d35400' title "
+       "'K_j (estimate)'\n"
+    << "unset multiplot\n";
+  return g.str();
+}
+
+std::string write_run_outputs(const RunResult& r, const plant_sim::Scenario& s, Controller c,
+                              const std::string& target, const std::string& dir, bool plot) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    return dir + ": " + ec.message();
+  }
+  {
+    std::ofstream out(dir + "/summary.json");
+    out << summary_json(r, s, c, target).dump(2) << '\n';
+    if (!out) {
+      return dir + "/summary.json: cannot be written";
+    }
+  }
+  {
+    std::ofstream out(dir + "/trace.csv");
+    write_trace_csv(r, out);
+    if (!out) {
+      return dir + "/trace.csv: cannot be written";
+    }
+  }
+  if (plot) {
+    const std::string script = dir + "/trace.gp";
+    {
+      std::ofstream out(script);
+      out << plot_script(s, c, r.limits, dir);
+      if (!out) {
+        return script + ": cannot be written";
+      }
+    }
+    const std::string log = dir + "/gnuplot.log";
+    const std::string command = "gnuplot " + shell_quoted(script) + " 2>" + shell_quoted(log);
+    // NOLINTNEXTLINE(cert-env33-c): gnuplot is the plotting tool; the path is quoted.
+    if (std::system(command.c_str()) != 0) {
+      return "gnuplot failed (" + log + "); run with --no-plot to skip the plot";
+    }
+    if (std::filesystem::file_size(log, ec) == 0) {
+      std::filesystem::remove(log, ec);
+    }
+  }
+  return {};
+}
+
+}  // namespace bench

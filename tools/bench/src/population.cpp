@@ -1,0 +1,222 @@
+#include "bench/population.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <thread>
+
+#include "bench/outputs.hpp"
+
+namespace bench {
+namespace {
+
+// splitmix64: a well-mixed stream from any seed, the same on every platform (the
+// standard distributions are not specified bit for bit).
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31U);
+  }
+  double uniform(const double (&range)[2]) {
+    const double u = static_cast<double>(next() >> 11U) * 0x1.0p-53;
+    return range[0] + (range[1] - range[0]) * u;
+  }
+  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
+
+ private:
+  std::uint64_t state_;
+};
+
+struct MetricField {
+  const char* name;
+  double Metrics::*field;
+  bool higher_is_better;
+};
+
+constexpr MetricField kMetricFields[] = {
+    {"throughput_ratio", &Metrics::throughput_ratio, true},
+    {"cut_time_s", &Metrics::cut_time_s, false},
+    {"current_rms_error_a", &Metrics::current_rms_error_a, false},
+    {"current_peak_a", &Metrics::current_peak_a, false},
+    {"overcurrent_a_s", &Metrics::overcurrent_a_s, false},
+    {"kj_rms_rel_error", &Metrics::kj_rms_rel_error, false},
+    {"mean_feed_m_min", &Metrics::mean_feed_m_min, true},
+    {"overtravel_m", &Metrics::overtravel_m, false},
+};
+
+double percentile(const std::vector<double>& sorted, double p) {
+  const double at = p * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(at));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  const double f = at - static_cast<double>(below);
+  return sorted[below] + f * (sorted[above] - sorted[below]);
+}
+
+}  // namespace
+
+plant_sim::Scenario random_log(std::uint64_t seed, int index, const plant_sim::Scenario& saw_from,
+                               const PopulationRanges& ranges) {
+  // Each log has a stream of its own, so log i is the same in any population size.
+  Random base(seed);
+  for (int i = 0; i < index; ++i) {
+    base.next();
+  }
+  Random rng(base.next());
+  plant_sim::Scenario s;
+  s.name = "population-" + std::to_string(seed) + "-" + std::to_string(index);
+  s.saw = saw_from.saw;
+  plant_sim::LogSpec& log = s.log;
+  log.length_m = rng.uniform(ranges.length_m);
+  const double small_cm = rng.uniform(ranges.diameter_cm);
+  const double large_cm = small_cm + rng.uniform(ranges.taper_cm_per_4m) * log.length_m / 4.0;
+  const bool small_end_first = rng.below(2) == 0;
+  log.entry_diameter_cm = small_end_first ? small_cm : large_cm;
+  log.exit_diameter_cm = small_end_first ? large_cm : small_cm;
+  log.hardness = rng.uniform(ranges.hardness);
+  const int knots = rng.below(ranges.knots_max + 1);
+  for (int k = 0; k < knots; ++k) {
+    plant_sim::Knot knot{};
+    knot.length_m = rng.uniform(ranges.knot_length_m);
+    const double span[2] = {0.0, log.length_m - knot.length_m};
+    knot.at_m = rng.uniform(span);
+    knot.hardness = rng.uniform(ranges.knot_factor);
+    log.knots.push_back(knot);
+  }
+  std::sort(log.knots.begin(), log.knots.end(),
+            [](const plant_sim::Knot& a, const plant_sim::Knot& b) { return a.at_m < b.at_m; });
+  s.sensors.current_noise_a = rng.uniform(ranges.noise_a);
+  s.sensors.seed = rng.next() >> 1U;
+  s.description = std::string(small_end_first ? "small" : "large") + " end first";
+  return s;
+}
+
+Distribution distribution(std::vector<double> values, bool higher_is_better) {
+  Distribution d;
+  if (values.empty()) {
+    return d;
+  }
+  std::sort(values.begin(), values.end());
+  double sum = 0.0;
+  for (double v : values) {
+    sum += v;
+  }
+  d.mean = sum / static_cast<double>(values.size());
+  d.p5 = percentile(values, 0.05);
+  d.p50 = percentile(values, 0.50);
+  d.p95 = percentile(values, 0.95);
+  d.worst = higher_is_better ? values.front() : values.back();
+  return d;
+}
+
+int PopulationResult::failed_runs() const {
+  return static_cast<int>(std::count_if(runs.begin(), runs.end(),
+                                        [](const PopulationRun& r) { return !r.failure.empty(); }));
+}
+
+PopulationResult run_population(int logs, std::uint64_t seed,
+                                const std::vector<Controller>& controllers, int threads,
+                                const plant_sim::Scenario& saw_from,
+                                const std::vector<std::string>& settings) {
+  const auto start = std::chrono::steady_clock::now();
+  PopulationResult p;
+  p.controllers = controllers;
+  p.threads = threads;
+  for (int i = 0; i < logs; ++i) {
+    p.logs.push_back(random_log(seed, i, saw_from));
+  }
+  const std::size_t per_log = controllers.size();
+  p.runs.resize(static_cast<std::size_t>(logs) * per_log);
+  std::atomic<std::size_t> next{0};
+  // Each worker takes the next run; each run writes only its own slot.
+  const auto work = [&] {
+    for (std::size_t job = next++; job < p.runs.size(); job = next++) {
+      PopulationRun& run = p.runs[job];
+      run.log_index = static_cast<int>(job / per_log);
+      run.controller = controllers[job % per_log];
+      const plant_sim::Scenario& log = p.logs[static_cast<std::size_t>(run.log_index)];
+      run.result = run_scenario(log, run.controller, false, settings);
+      run.failure = verdict(run.result, log);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) {
+    pool.emplace_back(work);
+  }
+  work();
+  for (auto& t : pool) {
+    t.join();
+  }
+  for (const auto& r : p.runs) {
+    p.sim_time_s += r.result.sim_time_s;
+  }
+  p.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return p;
+}
+
+nlohmann::json population_json(const PopulationResult& p, std::uint64_t seed) {
+  nlohmann::json j;
+  j["logs"] = p.logs.size();
+  j["seed"] = seed;
+  j["threads"] = p.threads;
+  j["sim_time_s"] = p.sim_time_s;
+  j["wall_time_s"] = p.wall_time_s;
+  j["speed_x"] = p.wall_time_s > 0.0 ? p.sim_time_s / p.wall_time_s : 0.0;
+  j["failed_runs"] = p.failed_runs();
+  const std::size_t per_log = p.controllers.size();
+  for (std::size_t c = 0; c < per_log; ++c) {
+    nlohmann::json& cj = j["controllers"][name(p.controllers[c])];
+    for (const MetricField& f : kMetricFields) {
+      std::vector<double> values;
+      for (std::size_t i = c; i < p.runs.size(); i += per_log) {
+        values.push_back(p.runs[i].result.metrics.*f.field);
+      }
+      const Distribution d = distribution(values, f.higher_is_better);
+      cj["metrics"][f.name] = {
+          {"mean", d.mean}, {"p5", d.p5}, {"p50", d.p50}, {"p95", d.p95}, {"worst", d.worst}};
+    }
+    nlohmann::json failures = nlohmann::json::array();
+    int faulted = 0;
+    for (std::size_t i = c; i < p.runs.size(); i += per_log) {
+      const PopulationRun& r = p.runs[i];
+      faulted += r.result.faults.empty() ? 0 : 1;
+      if (!r.failure.empty()) {
+        failures.push_back({{"log", r.log_index}, {"failure", r.failure}});
+      }
+    }
+    cj["runs"] = p.logs.size();
+    cj["runs_with_faults"] = faulted;
+    cj["failures"] = failures;
+  }
+  return j;
+}
+
+void write_population_csv(const PopulationResult& p, std::ostream& out) {
+  out << "log,controller,length_m,entry_diameter_cm,exit_diameter_cm,hardness,knots,noise_a";
+  for (const MetricField& f : kMetricFields) {
+    out << ',' << f.name;
+  }
+  out << ",faults,failure\n";
+  for (const PopulationRun& r : p.runs) {
+    const plant_sim::LogSpec& log = p.logs[static_cast<std::size_t>(r.log_index)].log;
+    out << r.log_index << ',' << name(r.controller) << ',' << log.length_m << ','
+        << log.entry_diameter_cm << ',' << log.exit_diameter_cm << ',' << log.hardness << ','
+        << log.knots.size() << ','
+        << p.logs[static_cast<std::size_t>(r.log_index)].sensors.current_noise_a;
+    for (const MetricField& f : kMetricFields) {
+      out << ',' << r.result.metrics.*f.field;
+    }
+    std::string faults;
+    for (const auto& f : r.result.faults) {
+      faults += (faults.empty() ? "" : " ") + f;
+    }
+    out << ',' << faults << ",\"" << r.failure << "\"\n";
+  }
+}
+
+}  // namespace bench
