@@ -223,8 +223,8 @@ void CarriageCycle::step_cut(const CycleInputs& in, const Config& c, CycleOutput
     const float v_m_s = control::abs(in.speed_rpm) * c.feed_per_rpm_m_s;
     const float stopping_m =
         v_m_s * v_m_s / (2.0F * c.braking_m_s2) + v_m_s * c.speed_loop_time_constant_s;
-    const float stop_at_m = tail_position_m_ + c.tail_warning_m + kExitOvertravelM;
-    stop = in.position_m + stopping_m >= stop_at_m;
+    stop_at_m_ = tail_position_m_ + c.tail_warning_m + kExitOvertravelM;
+    stop = in.position_m + stopping_m >= stop_at_m_;
   }
   // The cross-check: the load current at no-load means the blade is out of the wood.
   if (stop || in.current_gone) {
@@ -234,7 +234,32 @@ void CarriageCycle::step_cut(const CycleInputs& in, const Config& c, CycleOutput
         tail_seen_ ? tail_position_m_ + c.tail_warning_m - face_position_m_ - c.face_beam_to_blade_m
                    : out.cut_position_m;
     ++boards_;
+    tail_stop_from_rpm_ = control::abs(in.speed_rpm);
     enter(CycleState::tail_stop);
+  }
+}
+
+// Ended by the tail sensor, the stop follows a braking profile to stop_at_m_ and creeps
+// the last of it, so the board is sawn through whatever the speed loop's lag and the
+// feed were: a stop planned once at the trigger fell short by up to 3 cm at 35 m/min.
+// Ended by the current alone, the exit is not known and it stops at once.
+void CarriageCycle::step_tail_stop(const CycleInputs& in, const Config& c, bool still,
+                                   CycleOutputs& out) {
+  const float k1 = c.feed_per_rpm_m_s;
+  out.direction = Direction::forward;
+  out.braking = true;
+  out.target_rpm = 0.0F;
+  if (ended_by_tail_) {
+    const float lag_m = control::abs(in.speed_rpm) * k1 * c.speed_loop_time_constant_s;
+    const float to_stop_m = stop_at_m_ - in.position_m - lag_m;
+    if (to_stop_m > 0.0F) {
+      const float profile = approach_speed_rpm(to_stop_m, rpm_from_m_min(c.creep_feed_m_min, k1),
+                                               c.braking_m_s2 / k1, k1);
+      out.target_rpm = control::min(tail_stop_from_rpm_, profile);
+    }
+  }
+  if (still && out.target_rpm == 0.0F) {
+    enter(CycleState::return_to_entry);
   }
 }
 
@@ -291,12 +316,7 @@ CycleOutputs CarriageCycle::step(const CycleInputs& in, const Config& c, float d
       step_cut(in, c, out);
       break;
     case CycleState::tail_stop:
-      out.direction = Direction::forward;
-      out.target_rpm = 0.0F;
-      out.braking = true;
-      if (still) {
-        enter(CycleState::return_to_entry);
-      }
+      step_tail_stop(in, c, still, out);
       break;
     case CycleState::return_to_entry:
     case CycleState::return_to_loading:

@@ -87,11 +87,21 @@ void Firmware::run_identification_and_control(const TickWindow& w, float load_cu
     }
   } else if (s == CycleState::entry) {
     // The entry guard: the entry feed is constant unless even it would overload the saw
-    // (a large hard log), when it comes down in proportion, to the creep feed at least.
+    // (a large hard log, a knot at the face). Then it comes down in proportion to the
+    // overload and, once the batch start has its K_j, to the feed that K_j allows: the
+    // current lags the feed by T_j, so the proportion alone comes too late to keep a 2x
+    // knot off the overcurrent trip. Never below the creep feed.
     const float k1 = c.feed_per_rpm_m_s;
     const float entry_rpm = rpm_from_m_min(control::min(c.entry_feed_m_min, 8.0F), k1);
-    const float scale = load_current_a > setpoint ? setpoint / load_current_a : 1.0F;
-    feed_rpm_ = control::max(rpm_from_m_min(c.creep_feed_m_min, k1), entry_rpm * scale);
+    float guard_rpm = entry_rpm;
+    if (load_current_a > setpoint) {
+      guard_rpm = entry_rpm * setpoint / load_current_a;
+      const float kj = estimator_.kj_a_per_rpm();
+      if (estimator_.health().phase == identification::EstimatorPhase::tracking && kj > 0.0F) {
+        guard_rpm = control::min(guard_rpm, setpoint / kj);
+      }
+    }
+    feed_rpm_ = control::max(rpm_from_m_min(c.creep_feed_m_min, k1), guard_rpm);
   } else {
     feed_rpm_ = w.speed_reference_rpm;
   }

@@ -76,7 +76,7 @@ TEST_F(Protocol, ATuningParameterRebuildsTheTuner) {
   EXPECT_EQ(sim_.command("SET horizon_samples 60"), "OK horizon_samples=60");
   EXPECT_EQ(sim_.command("GET horizon_samples"), "OK horizon_samples=60 ticks");
   const double p0 = p0_one_metre_in("PING");
-  EXPECT_EQ(p0_one_metre_in("SET control_weight 0.5"), p0);  // the default again
+  EXPECT_EQ(p0_one_metre_in("SET control_weight 1"), p0);  // the default again
   // Ten times the control weight: a much gentler PID, from the table rebuilt for it.
   EXPECT_LT(p0_one_metre_in("SET control_weight 5"), 0.7 * p0);
 }

@@ -42,7 +42,8 @@ struct Config {
 
   // Self-tuning (docs/self-tuning.md).
   float load_time_constant_s = 0.15F;  // T_j of the saw wheels (identification too)
-  float control_weight = 0.5F;         // r, per-unit
+  // r, per-unit. 1, not 0.5: robust to a heavy log's slower speed loop (docs/bench.md).
+  float control_weight = 1.0F;
   float fixed_kj_a_per_rpm = 0.0F;     // > 0: tune for this K_j, not the estimate (no adaptation)
   float horizon_samples = 40.0F;
   float speed_loop_time_constant_s = 0.03F;  // T_N of the closed speed loop, measured

@@ -104,6 +104,7 @@ class CarriageCycle {
   void step_approach(const CycleInputs& in, const Config& c, CycleOutputs& out);
   void step_entry(const CycleInputs& in, const Config& c, CycleOutputs& out);
   void step_cut(const CycleInputs& in, const Config& c, CycleOutputs& out);
+  void step_tail_stop(const CycleInputs& in, const Config& c, bool still, CycleOutputs& out);
   void step_return(const CycleInputs& in, const Config& c, bool still, CycleOutputs& out);
 
   CycleState state_ = CycleState::idle;
@@ -112,6 +113,8 @@ class CarriageCycle {
   bool face_seen_ = false;
   bool tail_seen_ = false;
   float tail_position_m_ = 0.0F;
+  float stop_at_m_ = 0.0F;         // where the tail stop brings the carriage to rest
+  float tail_stop_from_rpm_ = 0.0F;  // the feed when it began: it never speeds up
   float board_length_m_ = 0.0F;
   float face_position_m_ = 0.0F;
   float entry_start_m_ = 0.0F;

@@ -56,7 +56,9 @@ const char* usage_text() {
          "                 [--threads T] [--set name=value]...\n"
          "  C: self-tuning, fixed-pid, constant-feed, paper-literal\n"
          "  --set sends 'SET name value' over the operator link after the controller's setup\n"
-         "exit status: 0 ok, 2 usage or malformed scenario, 3 run failed (docs/bench.md)\n";
+         "exit status: 0 ok, 2 usage or malformed scenario, 3 run failed (docs/bench.md);\n"
+         "  a population counts its failed runs in population.json and exits 3 only when a\n"
+         "  run could not be set up\n";
 }
 
 ParsedCommandLine parse_command_line(const std::vector<std::string>& args) {

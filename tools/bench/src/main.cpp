@@ -70,12 +70,22 @@ int run_population(const bench::Options& o) {
     std::fprintf(stderr, "saw-bench: %s: cannot write the population files\n", o.out_dir.c_str());
     return kExitRunFailed;
   }
+  // Every log with a failed run, as a scenario file to rerun with --scenario.
+  for (const auto& run : p.runs) {
+    if (!run.failure.empty()) {
+      const auto& log = p.logs[static_cast<std::size_t>(run.log_index)];
+      std::filesystem::create_directories(o.out_dir + "/failed-logs", ec);
+      std::ofstream out(o.out_dir + "/failed-logs/" + log.name + ".json");
+      out << bench::scenario_json(log).dump(2) << '\n';
+    }
+  }
   const nlohmann::json j = bench::population_json(p, o.seed);
   std::printf("%d logs x %zu controllers in %.1f s on %d threads (%.0fx real time per thread)\n",
               o.population, o.controllers.size(), p.wall_time_s, o.threads,
               p.sim_time_s / p.wall_time_s / o.threads);
   std::printf("%-14s %10s %10s %10s %12s %12s %8s\n", "controller", "thr mean", "thr p5",
               "thr worst", "over p95 As", "rms mean A", "failed");
+  // failed: runs with a stopping fault or an incomplete cycle (failed-logs/ keeps the logs).
   for (const bench::Controller c : o.controllers) {
     const auto& mj = j["controllers"][bench::name(c)]["metrics"];
     std::printf("%-14s %10.3f %10.3f %10.3f %12.3f %12.3f %8zu\n", bench::name(c),
@@ -87,10 +97,14 @@ int run_population(const bench::Options& o) {
                 j["controllers"][bench::name(c)]["failures"].size());
   }
   std::printf("wrote %s/population.json and population.csv\n", o.out_dir.c_str());
-  if (p.failed_runs() > 0) {
-    std::fprintf(stderr, "saw-bench: %d runs failed (population.json lists them)\n",
-                 p.failed_runs());
-    return kExitRunFailed;
+  // A trip on a random log is a result, counted above; a run that could not be set up
+  // means the bench itself is broken.
+  for (const auto& run : p.runs) {
+    if (!run.result.error.empty()) {
+      std::fprintf(stderr, "saw-bench: log %d, %s: %s\n", run.log_index,
+                   bench::name(run.controller), run.result.error.c_str());
+      return kExitRunFailed;
+    }
   }
   return kExitOk;
 }

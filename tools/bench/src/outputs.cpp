@@ -130,6 +130,37 @@ nlohmann::json summary_json(const RunResult& r, const plant_sim::Scenario& s, Co
   return j;
 }
 
+nlohmann::json scenario_json(const plant_sim::Scenario& s) {
+  nlohmann::json j;
+  j["name"] = s.name;
+  j["description"] = s.description;
+  j["log"] = {{"length_m", s.log.length_m},
+              {"entry_diameter_cm", s.log.entry_diameter_cm},
+              {"exit_diameter_cm", s.log.exit_diameter_cm},
+              {"hardness", s.log.hardness}};
+  if (!s.log.hardness_profile.empty()) {
+    nlohmann::json profile = nlohmann::json::array();
+    for (const auto& p : s.log.hardness_profile) {
+      profile.push_back({p.at_m, p.factor});
+    }
+    j["log"]["hardness_profile"] = profile;
+  }
+  j["log"]["knots"] = nlohmann::json::array();
+  for (const auto& k : s.log.knots) {
+    j["log"]["knots"].push_back(
+        {{"at_m", k.at_m}, {"length_m", k.length_m}, {"hardness", k.hardness}});
+  }
+  j["saw"] = {{"current_limit_a", s.saw.current_limit_a},
+              {"no_load_current_a", s.saw.no_load_current_a},
+              {"load_coefficient_a_per_rpm_cm", s.saw.load_coefficient_a_per_rpm_cm},
+              {"load_time_constant_s", s.saw.load_time_constant_s}};
+  j["sensors"] = {{"current_noise_a", s.sensors.current_noise_a}, {"seed", s.sensors.seed}};
+  if (!s.expected_faults.empty()) {
+    j["expected_faults"] = s.expected_faults;
+  }
+  return j;
+}
+
 void write_trace_csv(const RunResult& r, std::ostream& out) {
   out << "time_s,state,position_m,feed_m_min,load_current_a,setpoint_a,kj_estimate_a_per_rpm,"
          "p0,p1,p2,faults_hex,true_x_m,true_feed_m_min,true_load_current_a,true_kj_a_per_rpm,oracle_feed_m_min\n";

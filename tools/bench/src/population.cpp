@@ -79,14 +79,22 @@ plant_sim::Scenario random_log(std::uint64_t seed, int index, const plant_sim::S
   log.entry_diameter_cm = small_end_first ? small_cm : large_cm;
   log.exit_diameter_cm = small_end_first ? large_cm : small_cm;
   log.hardness = rng.uniform(ranges.hardness);
+  // Knots do not overlap: where they would, their factors would multiply beyond the
+  // range a knot has. A draw that overlaps is drawn again (a bounded number of times).
   const int knots = rng.below(ranges.knots_max + 1);
-  for (int k = 0; k < knots; ++k) {
+  for (int k = 0, tries = 0; k < knots && tries < 100; ++tries) {
     plant_sim::Knot knot{};
     knot.length_m = rng.uniform(ranges.knot_length_m);
     const double span[2] = {0.0, log.length_m - knot.length_m};
     knot.at_m = rng.uniform(span);
     knot.hardness = rng.uniform(ranges.knot_factor);
-    log.knots.push_back(knot);
+    const bool overlaps = std::any_of(log.knots.begin(), log.knots.end(), [&](const auto& o) {
+      return knot.at_m < o.at_m + o.length_m && o.at_m < knot.at_m + knot.length_m;
+    });
+    if (!overlaps) {
+      log.knots.push_back(knot);
+      ++k;
+    }
   }
   std::sort(log.knots.begin(), log.knots.end(),
             [](const plant_sim::Knot& a, const plant_sim::Knot& b) { return a.at_m < b.at_m; });
@@ -190,6 +198,7 @@ nlohmann::json population_json(const PopulationResult& p, std::uint64_t seed) {
       }
     }
     cj["runs"] = p.logs.size();
+    cj["completed_runs"] = p.logs.size() - failures.size();
     cj["runs_with_faults"] = faulted;
     cj["failures"] = failures;
   }

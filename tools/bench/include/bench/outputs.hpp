@@ -22,6 +22,10 @@ std::string unknown_fault_names(const plant_sim::Scenario& s);
 nlohmann::json summary_json(const RunResult& r, const plant_sim::Scenario& s, Controller c,
                             const std::string& target);
 
+// The scenario as a file parse_scenario() reads back: how a population log that failed is
+// kept for a rerun with --scenario.
+nlohmann::json scenario_json(const plant_sim::Scenario& s);
+
 void write_trace_csv(const RunResult& r, std::ostream& out);
 
 // The gnuplot script that draws trace.png from trace.csv in dir.
