@@ -1,0 +1,8 @@
+saw_add_test(bench_cli_test SOURCES cli_test.cpp LIBS bench_core)
+saw_add_test(bench_metrics_test SOURCES metrics_test.cpp LIBS bench_core)
+saw_add_test(bench_population_test SOURCES population_test.cpp LIBS bench_core)
+saw_add_test(bench_outputs_test SOURCES outputs_test.cpp LIBS bench_core)
+# The paper's scenario against the issue's thresholds, and saw-bench as a user runs it.
+saw_add_test(bench_paper_test SOURCES paper_test.cpp LIBS bench_core)
+target_compile_definitions(bench_paper_test PRIVATE SAW_BENCH="$<TARGET_FILE:saw-bench>")
+add_dependencies(bench_paper_test saw-bench)

@@ -1,0 +1,119 @@
+// The figures of merit and the oracle on hand-made logs and traces, where each has a value
+// that can be worked out on paper.
+#include "bench/metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using bench::kFeedPerRpmMS;
+using bench::RunLimits;
+using bench::Sample;
+
+constexpr double kKappa = 0.001196;  // A/rpm per cm
+constexpr RunLimits kLimits{8.0, 0.15, 80.0, 17.9};
+
+plant_sim::LogSpec uniform_log(double length_m, double diameter_cm) {
+  return {length_m, diameter_cm, diameter_cm, 1.0, {}, {}};
+}
+
+TEST(Oracle, UniformLogIsEntryPlusTheFeedThatHoldsTheLimit) {
+  const plant_sim::LogProfile log(uniform_log(2.0, 30.0), kKappa);
+  const double v_m_s = kFeedPerRpmMS * 17.9 / (kKappa * 30.0);  // 0.489 m/s
+  const double expected = 0.15 / (8.0 / 60.0) + 1.85 / v_m_s;
+  EXPECT_NEAR(bench::oracle_cut_time_s(log, kLimits), expected, 1e-9);
+}
+
+TEST(Oracle, AKnotCostsItsLengthAtTheLowerFeed) {
+  plant_sim::LogSpec spec = uniform_log(2.0, 30.0);
+  const plant_sim::LogProfile plain(spec, kKappa);
+  spec.knots = {{1.0, 0.1, 2.0}};
+  const plant_sim::LogProfile knotted(spec, kKappa);
+  const double v_m_s = kFeedPerRpmMS * 17.9 / (kKappa * 30.0);
+  // 0.1 m at half the feed takes 0.1 / v longer.
+  EXPECT_NEAR(bench::oracle_cut_time_s(knotted, kLimits) - bench::oracle_cut_time_s(plain, kLimits),
+              0.1 / v_m_s, 1e-9);
+}
+
+TEST(Oracle, TheFeedLimitCapsASoftLog) {
+  const plant_sim::LogProfile log(uniform_log(3.0, 10.0), kKappa * 0.1);  // needs > 80 m/min
+  EXPECT_NEAR(bench::oracle_cut_time_s(log, kLimits), 0.15 / (8.0 / 60.0) + 2.85 / (80.0 / 60.0),
+              1e-9);
+}
+
+TEST(Oracle, ATaperedLogIntegratesInClosedForm) {
+  // K_j linear in x: the integral of K_j(x) / (K1 I*) dx in closed form.
+  const plant_sim::LogProfile log({4.0, 22.0, 35.0, 1.0, {}, {}}, kKappa);
+  const RunLimits no_entry{8.0, 0.0, 200.0, 17.9};
+  const double kj0 = kKappa * 22.0;
+  const double kj1 = kKappa * 35.0;
+  const double expected = 4.0 * (kj0 + kj1) / 2.0 / (kFeedPerRpmMS * 17.9);
+  EXPECT_NEAR(bench::oracle_cut_time_s(log, no_entry), expected, 1e-7);
+}
+
+TEST(ConstantFeed, IsTheLargestFeedWithinTheLimitKnotsLeftOut) {
+  plant_sim::LogSpec spec = {3.0, 25.0, 40.0, 1.0, {}, {{1.0, 0.1, 2.0}}};
+  const plant_sim::LogProfile log(spec, kKappa);
+  const double expected = kFeedPerRpmMS * 17.9 / (kKappa * 40.0) * 60.0;
+  EXPECT_NEAR(bench::constant_feed_m_min(log, kLimits), expected, 1e-6);
+}
+
+// A carriage at a steady 0.5 m/s from 0.5 m before the face to 5 cm past the end,
+// sampled every millisecond, with the current at the limit but for a 2 A excess over
+// [1.0, 1.2) m and an estimate 10 % high.
+std::vector<Sample> steady_trace(double length_m, double stop_at_m) {
+  std::vector<Sample> trace;
+  constexpr double kV = 0.5;
+  constexpr double kDt = 1e-3;
+  double x = -0.5;
+  for (int i = 0; x <= stop_at_m + 0.2; ++i) {
+    const double t = i * kDt;
+    x = -0.5 + kV * t;
+    const bool moving = x < stop_at_m;
+    const double shown_x = moving ? x : stop_at_m;
+    const bool in_log = shown_x >= 0.0 && shown_x <= length_m;
+    const double current = !in_log ? 0.0 : (shown_x >= 1.0 && shown_x < 1.2 ? 19.9 : 17.9);
+    trace.push_back({t, shown_x, current, moving ? kV : 0.0, in_log ? 0.03 : 0.0,
+                     in_log ? 0.033 : 0.0});
+    if (!moving) {
+      break;
+    }
+  }
+  return trace;
+}
+
+TEST(Metrics, ASteadyCutHasTheFiguresWorkedOutByHand) {
+  const plant_sim::LogProfile log(uniform_log(2.0, 30.0), kKappa);
+  const auto m = bench::compute_metrics(steady_trace(2.0, 2.05), log, kLimits);
+  ASSERT_TRUE(m.cut_complete);
+  EXPECT_NEAR(m.cut_time_s, 4.0, 1e-6);  // 2 m at 0.5 m/s
+  EXPECT_NEAR(m.throughput_ratio, bench::oracle_cut_time_s(log, kLimits) / 4.0, 1e-6);
+  EXPECT_NEAR(m.mean_feed_m_min, 30.0, 1e-4);
+  EXPECT_NEAR(m.current_peak_a, 19.9, 1e-12);
+  EXPECT_NEAR(m.overcurrent_a_s, 2.0 * 0.4, 2.0 * 2e-3);  // 2 A for 0.4 s
+  // 2 A over 0.2 m of the 1.55 m in [entry + 0.2, L - 0.1].
+  EXPECT_NEAR(m.current_rms_error_a, std::sqrt(4.0 * 0.2 / 1.55), 5e-3);
+  EXPECT_NEAR(m.kj_rms_rel_error, 0.1, 1e-9);
+  EXPECT_NEAR(m.overtravel_m, 0.05, 1e-9);
+}
+
+TEST(Metrics, ACutThatStopsShortIsNotComplete) {
+  const plant_sim::LogProfile log(uniform_log(2.0, 30.0), kKappa);
+  const auto m = bench::compute_metrics(steady_trace(2.0, 1.5), log, kLimits);
+  EXPECT_FALSE(m.cut_complete);
+  EXPECT_EQ(m.cut_time_s, 0.0);
+  EXPECT_EQ(m.throughput_ratio, 0.0);
+  EXPECT_GT(m.oracle_cut_time_s, 0.0);
+}
+
+TEST(Metrics, NoSampleInTheLogGivesNothing) {
+  const plant_sim::LogProfile log(uniform_log(2.0, 30.0), kKappa);
+  const std::vector<Sample> before = {{0.0, -1.0, 0.0, 0.5, 0.0, 0.0}, {1.0, -0.5, 0.0, 0.5, 0.0, 0.0}};
+  const auto m = bench::compute_metrics(before, log, kLimits);
+  EXPECT_FALSE(m.cut_complete);
+  EXPECT_EQ(m.current_peak_a, 0.0);
+}
+
+}  // namespace

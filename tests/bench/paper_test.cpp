@@ -1,0 +1,146 @@
+// The paper's field test on the bench, against the figures issue 5 asks of it, and
+// saw-bench run as a user runs it: its files and its exit status.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "bench/run.hpp"
+
+namespace {
+
+using bench::Controller;
+
+const std::string kScenarios = SAW_SOURCE_DIR "/tools/scenarios/";
+
+const plant_sim::Scenario& paper() {
+  static const auto load = plant_sim::load_scenario_file(kScenarios + "paper-fig6.json");
+  EXPECT_TRUE(load.scenario) << load.error;
+  return *load.scenario;
+}
+
+const bench::RunResult& run(Controller c) {
+  static bench::RunResult results[4];
+  static bool done[4] = {};
+  const auto i = static_cast<std::size_t>(c);
+  if (!done[i]) {
+    results[i] = bench::run_scenario(paper(), c, false);
+    done[i] = true;
+  }
+  return results[i];
+}
+
+TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
+  const auto& r = run(Controller::self_tuning);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_TRUE(r.returned);
+  EXPECT_TRUE(r.faults.empty());
+  const auto& m = r.metrics;
+  ASSERT_TRUE(m.cut_complete);
+  EXPECT_GE(m.throughput_ratio, 0.95);
+  EXPECT_LE(m.current_rms_error_a, 0.05 * paper().saw.current_limit_a);
+  EXPECT_LE(m.kj_rms_rel_error, 0.10);
+  EXPECT_LE(m.throughput_ratio, 1.0);  // at the limit, not through it
+  EXPECT_LT(m.overtravel_m, 0.05);     // sawn through, and no further
+}
+
+TEST(PaperFig6, ConstantFeedIsTheSlowestSoundController) {
+  const double constant = run(Controller::constant_feed).metrics.throughput_ratio;
+  EXPECT_GT(constant, 0.5);  // it did cut the log
+  EXPECT_LT(constant, run(Controller::self_tuning).metrics.throughput_ratio);
+  EXPECT_LT(constant, run(Controller::fixed_pid).metrics.throughput_ratio);
+  EXPECT_TRUE(run(Controller::constant_feed).faults.empty());
+}
+
+TEST(PaperFig6, ThePaperLiteralModelMisidentifiesKj) {
+  // Equations 3 and 6 as printed identify a K_j far off the truth (docs/bench.md), and
+  // the loop tuned on it overshoots the limit much more than the corrected one.
+  const auto& literal = run(Controller::paper_literal).metrics;
+  const auto& corrected = run(Controller::self_tuning).metrics;
+  EXPECT_GT(literal.kj_rms_rel_error, 0.5);
+  EXPECT_GT(literal.current_rms_error_a, 2.0 * corrected.current_rms_error_a);
+  EXPECT_GT(literal.overcurrent_a_s, 2.0 * corrected.overcurrent_a_s);
+}
+
+// saw-bench as a process: exit status and the files in --out.
+int saw_bench(const std::string& args) {
+  const std::string command = std::string(SAW_BENCH) + " " + args + " >/dev/null 2>&1";
+  const int status = std::system(command.c_str());  // NOLINT(cert-env33-c): the tool under test
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class SawBench : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("saw-bench-test-" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(SawBench, WritesTheSummaryTheTraceAndThePlot) {
+  ASSERT_EQ(saw_bench("--scenario " + kScenarios + "paper-fig6.json --controller self-tuning --out " +
+                      dir_.string()),
+            0);
+  std::ifstream in(dir_ / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  for (const char* key :
+       {"scenario", "controller", "target", "entry_speed_m_min", "entry_length_m", "max_feed_m_min",
+        "cut_time_s", "oracle_cut_time_s", "throughput_ratio", "current_rms_error_a",
+        "current_peak_a", "overcurrent_a_s", "kj_rms_rel_error", "mean_feed_m_min", "overtravel_m",
+        "faults", "sim_time_s", "wall_time_s"}) {
+    EXPECT_TRUE(s.contains(key)) << key;
+  }
+  EXPECT_EQ(s["scenario"], "paper-fig6");
+  EXPECT_EQ(s["target"], "host");
+  EXPECT_EQ(s["entry_speed_m_min"], 8.0);
+  EXPECT_GE(s["throughput_ratio"].get<double>(), 0.95);
+  // One trace row per 40 ms tick of the run.
+  std::ifstream trace(dir_ / "trace.csv");
+  const auto lines = std::count(std::istreambuf_iterator<char>(trace), {}, '\n');
+  EXPECT_NEAR(static_cast<double>(lines - 1), s["sim_time_s"].get<double>() / 0.04, 30.0);
+  EXPECT_GT(std::filesystem::file_size(dir_ / "trace.png"), 10000U);
+}
+
+TEST_F(SawBench, AProvokedFaultPassesAndAnUnprovokedOneFails) {
+  EXPECT_EQ(saw_bench("--scenario " + kScenarios + "hard-knot.json --controller self-tuning --no-plot --out " +
+                      dir_.string()),
+            0);
+  // The same log without the declaration: the trip is a failure.
+  auto load = plant_sim::load_scenario_file(kScenarios + "hard-knot.json");
+  ASSERT_TRUE(load.scenario);
+  std::ifstream in(kScenarios + "hard-knot.json");
+  auto j = nlohmann::json::parse(in);
+  j.erase("expected_faults");
+  std::filesystem::create_directories(dir_);
+  const auto undeclared = dir_ / "undeclared.json";
+  std::ofstream(undeclared) << j.dump();
+  EXPECT_EQ(saw_bench("--scenario " + undeclared.string() + " --controller self-tuning --no-plot --out " +
+                      (dir_ / "u").string()),
+            3);
+  // And a fault that does not happen is a failure too.
+  j["expected_faults"] = {"emergency_stop"};
+  std::ofstream(undeclared) << j.dump();
+  EXPECT_EQ(saw_bench("--scenario " + undeclared.string() + " --controller self-tuning --no-plot --out " +
+                      (dir_ / "e").string()),
+            3);
+}
+
+TEST_F(SawBench, RefusesBadInputAndReportsARefusedSetting) {
+  const std::string out = " --out " + dir_.string();
+  std::filesystem::create_directories(dir_);
+  const auto bad = dir_ / "bad.json";
+  std::ofstream(bad) << R"({"name": "x", "log": {"length_m": -1}})";
+  EXPECT_EQ(saw_bench("--scenario " + bad.string() + " --controller self-tuning" + out), 2);
+  EXPECT_EQ(saw_bench("--scenario " + dir_.string() + "/missing.json --controller self-tuning" + out), 2);
+  EXPECT_EQ(saw_bench("--scenario " + kScenarios + "paper-fig6.json --controller self-tuning --frobnicate" + out), 2);
+  EXPECT_EQ(saw_bench("--scenario " + kScenarios + "paper-fig6.json --controller self-tuning --target qemu" + out), 2);
+  EXPECT_EQ(saw_bench("--scenario " + kScenarios + "paper-fig6.json --controller self-tuning --set no_such=1" + out), 3);
+}
+
+}  // namespace

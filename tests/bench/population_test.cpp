@@ -1,0 +1,128 @@
+// The random logs of a population and the statistics over them.
+#include "bench/population.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "plant_sim/scenario.hpp"
+
+namespace {
+
+plant_sim::Scenario paper() {
+  const auto load = plant_sim::load_scenario_file(SAW_SOURCE_DIR "/tools/scenarios/paper-fig6.json");
+  EXPECT_TRUE(load.scenario) << load.error;
+  return load.scenario.value_or(plant_sim::Scenario{});
+}
+
+TEST(RandomLog, IsAPureFunctionOfSeedAndIndex) {
+  const auto saw = paper();
+  const auto a = bench::random_log(7, 12, saw);
+  const auto b = bench::random_log(7, 12, saw);
+  EXPECT_EQ(a.log.length_m, b.log.length_m);
+  EXPECT_EQ(a.log.entry_diameter_cm, b.log.entry_diameter_cm);
+  EXPECT_EQ(a.log.knots.size(), b.log.knots.size());
+  EXPECT_EQ(a.sensors.seed, b.sensors.seed);
+  EXPECT_NE(bench::random_log(7, 13, saw).log.length_m, a.log.length_m);
+  EXPECT_NE(bench::random_log(8, 12, saw).log.length_m, a.log.length_m);
+}
+
+TEST(RandomLog, StaysInTheIssuesRangesAndCoversThem) {
+  const auto saw = paper();
+  const bench::PopulationRanges r;
+  bool small_first = false;
+  bool large_first = false;
+  bool no_knots = false;
+  bool four_knots = false;
+  double lowest_hardness = 10.0;
+  double highest_hardness = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    const auto s = bench::random_log(1, i, saw);
+    const auto& log = s.log;
+    ASSERT_GE(log.length_m, r.length_m[0]);
+    ASSERT_LE(log.length_m, r.length_m[1]);
+    const double small = std::min(log.entry_diameter_cm, log.exit_diameter_cm);
+    const double taper_per_4m = std::abs(log.exit_diameter_cm - log.entry_diameter_cm) * 4.0 / log.length_m;
+    ASSERT_GE(small, r.diameter_cm[0]);
+    ASSERT_LE(small, r.diameter_cm[1]);
+    ASSERT_LE(taper_per_4m, r.taper_cm_per_4m[1] + 1e-9);
+    small_first = small_first || log.entry_diameter_cm < log.exit_diameter_cm;
+    large_first = large_first || log.entry_diameter_cm > log.exit_diameter_cm;
+    ASSERT_GE(log.hardness, r.hardness[0]);
+    ASSERT_LE(log.hardness, r.hardness[1]);
+    lowest_hardness = std::min(lowest_hardness, log.hardness);
+    highest_hardness = std::max(highest_hardness, log.hardness);
+    ASSERT_LE(log.knots.size(), 4U);
+    no_knots = no_knots || log.knots.empty();
+    four_knots = four_knots || log.knots.size() == 4U;
+    for (std::size_t k = 0; k < log.knots.size(); ++k) {
+      const auto& knot = log.knots[k];
+      ASSERT_GE(knot.hardness, r.knot_factor[0]);
+      ASSERT_LE(knot.hardness, r.knot_factor[1]);
+      ASSERT_GE(knot.length_m, r.knot_length_m[0]);
+      ASSERT_LE(knot.length_m, r.knot_length_m[1]);
+      ASSERT_GE(knot.at_m, 0.0);
+      ASSERT_LE(knot.at_m + knot.length_m, log.length_m);
+      if (k > 0) {  // sorted, and no two overlap (their factors would multiply)
+        ASSERT_GE(knot.at_m, log.knots[k - 1].at_m + log.knots[k - 1].length_m);
+      }
+    }
+    ASSERT_GE(s.sensors.current_noise_a, r.noise_a[0]);
+    ASSERT_LE(s.sensors.current_noise_a, r.noise_a[1]);
+    ASSERT_EQ(s.saw.current_limit_a, saw.saw.current_limit_a);
+  }
+  EXPECT_TRUE(small_first && large_first);
+  EXPECT_TRUE(no_knots && four_knots);
+  EXPECT_LT(lowest_hardness, 0.62);
+  EXPECT_GT(highest_hardness, 1.78);
+}
+
+TEST(Distribution, PercentilesInterpolateAndWorstFollowsTheSense) {
+  std::vector<double> values;
+  for (int i = 101; i >= 1; --i) {  // unsorted on purpose
+    values.push_back(i);
+  }
+  const auto lower_better = bench::distribution(values, false);
+  EXPECT_DOUBLE_EQ(lower_better.mean, 51.0);
+  EXPECT_DOUBLE_EQ(lower_better.p5, 6.0);
+  EXPECT_DOUBLE_EQ(lower_better.p50, 51.0);
+  EXPECT_DOUBLE_EQ(lower_better.p95, 96.0);
+  EXPECT_DOUBLE_EQ(lower_better.worst, 101.0);
+  EXPECT_DOUBLE_EQ(bench::distribution(values, true).worst, 1.0);
+  EXPECT_DOUBLE_EQ(bench::distribution({1.0, 2.0}, false).p50, 1.5);
+}
+
+TEST(Population, RunsEveryLogThroughEveryControllerTheSameOnAnyThreadCount) {
+  const auto saw = paper();
+  const std::vector<bench::Controller> both = {bench::Controller::self_tuning,
+                                               bench::Controller::fixed_pid};
+  const auto one = bench::run_population(4, 3, both, 1, saw);
+  const auto two = bench::run_population(4, 3, both, 2, saw);
+  ASSERT_EQ(one.runs.size(), 8U);
+  ASSERT_EQ(two.runs.size(), 8U);
+  for (std::size_t i = 0; i < one.runs.size(); ++i) {
+    EXPECT_EQ(one.runs[i].log_index, static_cast<int>(i / 2));
+    EXPECT_EQ(one.runs[i].controller, both[i % 2]);
+    EXPECT_TRUE(one.runs[i].result.error.empty()) << one.runs[i].result.error;
+    EXPECT_TRUE(one.runs[i].result.trace.empty());  // populations keep no traces
+    // Deterministic: the same figures whichever thread ran it.
+    EXPECT_EQ(one.runs[i].result.metrics.cut_time_s, two.runs[i].result.metrics.cut_time_s);
+    EXPECT_EQ(one.runs[i].result.metrics.current_rms_error_a,
+              two.runs[i].result.metrics.current_rms_error_a);
+  }
+  const auto j = bench::population_json(two, 3);
+  EXPECT_EQ(j["logs"], 4);
+  for (const char* c : {"self-tuning", "fixed-pid"}) {
+    const auto& m = j["controllers"][c]["metrics"];
+    for (const char* metric : {"throughput_ratio", "current_rms_error_a", "overcurrent_a_s",
+                               "kj_rms_rel_error", "current_peak_a"}) {
+      for (const char* stat : {"mean", "p5", "p50", "p95", "worst"}) {
+        EXPECT_TRUE(m[metric][stat].is_number()) << c << " " << metric << " " << stat;
+      }
+    }
+    EXPECT_GT(m["throughput_ratio"]["mean"].get<double>(), 0.8) << c;
+  }
+  EXPECT_GT(j["speed_x"].get<double>(), 0.0);
+}
+
+}  // namespace
