@@ -35,7 +35,7 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 add_subdirectory(board)
 if(NOT CMAKE_CROSSCOMPILING)
-  add_subdirectory(tools/bench)
+  add_subdirectory(tools/saw_bench)
 endif()
 
 if(SAW_BUILD_TESTS)
