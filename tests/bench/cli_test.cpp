@@ -42,8 +42,10 @@ TEST(BenchCommandLine, APopulationRun) {
   EXPECT_EQ(o.population, 1000);
   EXPECT_EQ(o.seed, 7U);
   EXPECT_EQ(o.threads, 2);
-  EXPECT_EQ(o.controllers, (std::vector<Controller>{Controller::self_tuning, Controller::fixed_pid}));
-  const auto all = accepted({"--population", "5", "--seed", "0", "--controller", "all", "--out", "p"});
+  EXPECT_EQ(o.controllers,
+            (std::vector<Controller>{Controller::self_tuning, Controller::fixed_pid}));
+  const auto all =
+      accepted({"--population", "5", "--seed", "0", "--controller", "all", "--out", "p"});
   EXPECT_EQ(all.controllers.size(), 4U);
 }
 
@@ -67,9 +69,9 @@ TEST(BenchCommandLine, RefusesWhatItDoesNotKnow) {
   EXPECT_NE(refused({"--scenario", "s.json", "--controller", "pid", "--out", "d"})
                 .find("unknown controller 'pid'"),
             std::string::npos);
-  EXPECT_NE(refused({"--scenario", "s.json", "--controller", "all", "--out", "d"})
-                .find("one controller"),
-            std::string::npos);
+  EXPECT_NE(
+      refused({"--scenario", "s.json", "--controller", "all", "--out", "d"}).find("one controller"),
+      std::string::npos);
   EXPECT_NE(refused({"--controller", "self-tuning", "--out", "d"}).find("--scenario"),
             std::string::npos);
   EXPECT_NE(refused({"--scenario", "s.json", "--out", "d"}).find("--controller"),
@@ -95,8 +97,8 @@ TEST(BenchCommandLine, RefusesABadPopulation) {
   EXPECT_NE(refused(population({"--population", "10", "--seed", "1", "--threads", "0"}))
                 .find("--threads"),
             std::string::npos);
-  EXPECT_NE(refused({"--population", "10", "--seed", "1", "--controller",
-                     "fixed-pid,fixed-pid", "--out", "p"})
+  EXPECT_NE(refused({"--population", "10", "--seed", "1", "--controller", "fixed-pid,fixed-pid",
+                     "--out", "p"})
                 .find("twice"),
             std::string::npos);
 }

@@ -75,8 +75,8 @@ std::vector<Sample> steady_trace(double length_m, double stop_at_m) {
     const double shown_x = moving ? x : stop_at_m;
     const bool in_log = shown_x >= 0.0 && shown_x <= length_m;
     const double current = !in_log ? 0.0 : (shown_x >= 1.0 && shown_x < 1.2 ? 19.9 : 17.9);
-    trace.push_back({t, shown_x, current, moving ? kV : 0.0, in_log ? 0.03 : 0.0,
-                     in_log ? 0.033 : 0.0});
+    trace.push_back(
+        {t, shown_x, current, moving ? kV : 0.0, in_log ? 0.03 : 0.0, in_log ? 0.033 : 0.0});
     if (!moving) {
       break;
     }
@@ -110,7 +110,8 @@ TEST(Metrics, ACutThatStopsShortIsNotComplete) {
 
 TEST(Metrics, NoSampleInTheLogGivesNothing) {
   const plant_sim::LogProfile log(uniform_log(2.0, 30.0), kKappa);
-  const std::vector<Sample> before = {{0.0, -1.0, 0.0, 0.5, 0.0, 0.0}, {1.0, -0.5, 0.0, 0.5, 0.0, 0.0}};
+  const std::vector<Sample> before = {{0.0, -1.0, 0.0, 0.5, 0.0, 0.0},
+                                      {1.0, -0.5, 0.0, 0.5, 0.0, 0.0}};
   const auto m = bench::compute_metrics(before, log, kLimits);
   EXPECT_FALSE(m.cut_complete);
   EXPECT_EQ(m.current_peak_a, 0.0);

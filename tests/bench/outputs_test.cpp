@@ -8,7 +8,8 @@
 namespace {
 
 plant_sim::Scenario paper() {
-  const auto load = plant_sim::load_scenario_file(SAW_SOURCE_DIR "/tools/scenarios/paper-fig6.json");
+  const auto load =
+      plant_sim::load_scenario_file(SAW_SOURCE_DIR "/tools/scenarios/paper-fig6.json");
   EXPECT_TRUE(load.scenario) << load.error;
   return load.scenario.value_or(plant_sim::Scenario{});
 }

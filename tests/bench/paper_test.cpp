@@ -76,7 +76,8 @@ class SawBench : public testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("saw-bench-test-" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("saw-bench-test-" +
+            std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -84,8 +85,8 @@ class SawBench : public testing::Test {
 };
 
 TEST_F(SawBench, WritesTheSummaryTheTraceAndThePlot) {
-  ASSERT_EQ(saw_bench("--scenario " + kScenarios + "paper-fig6.json --controller self-tuning --out " +
-                      dir_.string()),
+  ASSERT_EQ(saw_bench("--scenario " + kScenarios +
+                      "paper-fig6.json --controller self-tuning --out " + dir_.string()),
             0);
   std::ifstream in(dir_ / "summary.json");
   const auto s = nlohmann::json::parse(in);
@@ -108,8 +109,8 @@ TEST_F(SawBench, WritesTheSummaryTheTraceAndThePlot) {
 }
 
 TEST_F(SawBench, AProvokedFaultPassesAndAnUnprovokedOneFails) {
-  EXPECT_EQ(saw_bench("--scenario " + kScenarios + "hard-knot.json --controller self-tuning --no-plot --out " +
-                      dir_.string()),
+  EXPECT_EQ(saw_bench("--scenario " + kScenarios +
+                      "hard-knot.json --controller self-tuning --no-plot --out " + dir_.string()),
             0);
   // The same log without the declaration: the trip is a failure.
   auto load = plant_sim::load_scenario_file(kScenarios + "hard-knot.json");
@@ -120,14 +121,14 @@ TEST_F(SawBench, AProvokedFaultPassesAndAnUnprovokedOneFails) {
   std::filesystem::create_directories(dir_);
   const auto undeclared = dir_ / "undeclared.json";
   std::ofstream(undeclared) << j.dump();
-  EXPECT_EQ(saw_bench("--scenario " + undeclared.string() + " --controller self-tuning --no-plot --out " +
-                      (dir_ / "u").string()),
+  EXPECT_EQ(saw_bench("--scenario " + undeclared.string() +
+                      " --controller self-tuning --no-plot --out " + (dir_ / "u").string()),
             3);
   // And a fault that does not happen is a failure too.
   j["expected_faults"] = {"emergency_stop"};
   std::ofstream(undeclared) << j.dump();
-  EXPECT_EQ(saw_bench("--scenario " + undeclared.string() + " --controller self-tuning --no-plot --out " +
-                      (dir_ / "e").string()),
+  EXPECT_EQ(saw_bench("--scenario " + undeclared.string() +
+                      " --controller self-tuning --no-plot --out " + (dir_ / "e").string()),
             3);
 }
 
@@ -137,10 +138,17 @@ TEST_F(SawBench, RefusesBadInputAndReportsARefusedSetting) {
   const auto bad = dir_ / "bad.json";
   std::ofstream(bad) << R"({"name": "x", "log": {"length_m": -1}})";
   EXPECT_EQ(saw_bench("--scenario " + bad.string() + " --controller self-tuning" + out), 2);
-  EXPECT_EQ(saw_bench("--scenario " + dir_.string() + "/missing.json --controller self-tuning" + out), 2);
-  EXPECT_EQ(saw_bench("--scenario " + kScenarios + "paper-fig6.json --controller self-tuning --frobnicate" + out), 2);
-  EXPECT_EQ(saw_bench("--scenario " + kScenarios + "paper-fig6.json --controller self-tuning --target qemu" + out), 2);
-  EXPECT_EQ(saw_bench("--scenario " + kScenarios + "paper-fig6.json --controller self-tuning --set no_such=1" + out), 3);
+  EXPECT_EQ(
+      saw_bench("--scenario " + dir_.string() + "/missing.json --controller self-tuning" + out), 2);
+  EXPECT_EQ(saw_bench("--scenario " + kScenarios +
+                      "paper-fig6.json --controller self-tuning --frobnicate" + out),
+            2);
+  EXPECT_EQ(saw_bench("--scenario " + kScenarios +
+                      "paper-fig6.json --controller self-tuning --target qemu" + out),
+            2);
+  EXPECT_EQ(saw_bench("--scenario " + kScenarios +
+                      "paper-fig6.json --controller self-tuning --set no_such=1" + out),
+            3);
 }
 
 }  // namespace

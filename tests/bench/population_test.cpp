@@ -10,7 +10,8 @@
 namespace {
 
 plant_sim::Scenario paper() {
-  const auto load = plant_sim::load_scenario_file(SAW_SOURCE_DIR "/tools/scenarios/paper-fig6.json");
+  const auto load =
+      plant_sim::load_scenario_file(SAW_SOURCE_DIR "/tools/scenarios/paper-fig6.json");
   EXPECT_TRUE(load.scenario) << load.error;
   return load.scenario.value_or(plant_sim::Scenario{});
 }
@@ -42,7 +43,8 @@ TEST(RandomLog, StaysInTheIssuesRangesAndCoversThem) {
     ASSERT_GE(log.length_m, r.length_m[0]);
     ASSERT_LE(log.length_m, r.length_m[1]);
     const double small = std::min(log.entry_diameter_cm, log.exit_diameter_cm);
-    const double taper_per_4m = std::abs(log.exit_diameter_cm - log.entry_diameter_cm) * 4.0 / log.length_m;
+    const double taper_per_4m =
+        std::abs(log.exit_diameter_cm - log.entry_diameter_cm) * 4.0 / log.length_m;
     ASSERT_GE(small, r.diameter_cm[0]);
     ASSERT_LE(small, r.diameter_cm[1]);
     ASSERT_LE(taper_per_4m, r.taper_cm_per_4m[1] + 1e-9);

@@ -103,7 +103,8 @@ TEST(SimWatchdog, ReportsAMissedServiceOnce) {
   EXPECT_EQ(b.watchdog().missed_services(), 0U);  // exactly on time is not late
   b.advance(Duration::milliseconds(200));
   EXPECT_EQ(b.watchdog().missed_services(), 1U);
-  EXPECT_EQ(b.watchdog().first_miss().since_boot(), Duration::microseconds(1050500));  // the first plant step past 1.05 s
+  EXPECT_EQ(b.watchdog().first_miss().since_boot(),
+            Duration::microseconds(1050500));  // the first plant step past 1.05 s
   dog.service();
   b.advance(Duration::milliseconds(60));
   EXPECT_EQ(b.watchdog().missed_services(), 2U);

@@ -127,7 +127,10 @@ const Mutation kMutations[] = {
     {"sensors.seed", [](J& j) { j["sensors"]["seed"] = 1.5; }},
     {"sensors.seed", [](J& j) { j["sensors"].erase("seed"); }},
     {"expected_faults", [](J& j) { j["expected_faults"] = "overcurrent"; }},
-    {"expected_faults[1]", [](J& j) { j["expected_faults"] = {"overcurrent", 3}; }},
+    {"expected_faults[1]",
+     [](J& j) {
+       j["expected_faults"] = {"overcurrent", 3};
+     }},
     {"(top level)", [](J& j) { j = J::array(); }},
 };
 

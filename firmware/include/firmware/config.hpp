@@ -44,7 +44,7 @@ struct Config {
   float load_time_constant_s = 0.15F;  // T_j of the saw wheels (identification too)
   // r, per-unit. 1, not 0.5: robust to a heavy log's slower speed loop (docs/bench.md).
   float control_weight = 1.0F;
-  float fixed_kj_a_per_rpm = 0.0F;     // > 0: tune for this K_j, not the estimate (no adaptation)
+  float fixed_kj_a_per_rpm = 0.0F;  // > 0: tune for this K_j, not the estimate (no adaptation)
   float horizon_samples = 40.0F;
   float speed_loop_time_constant_s = 0.03F;  // T_N of the closed speed loop, measured
   float speed_loop_gain = 1.0F;              // K_N

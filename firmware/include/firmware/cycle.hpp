@@ -113,7 +113,7 @@ class CarriageCycle {
   bool face_seen_ = false;
   bool tail_seen_ = false;
   float tail_position_m_ = 0.0F;
-  float stop_at_m_ = 0.0F;         // where the tail stop brings the carriage to rest
+  float stop_at_m_ = 0.0F;           // where the tail stop brings the carriage to rest
   float tail_stop_from_rpm_ = 0.0F;  // the feed when it began: it never speeds up
   float board_length_m_ = 0.0F;
   float face_position_m_ = 0.0F;

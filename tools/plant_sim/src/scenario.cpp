@@ -165,7 +165,8 @@ Scenario parse(const json& root) {
   if (!root.is_object()) {
     fail("(top level)", "must be an object");
   }
-  reject_unknown_keys(root, "", {"name", "description", "log", "saw", "sensors", "expected_faults"});
+  reject_unknown_keys(root, "",
+                      {"name", "description", "log", "saw", "sensors", "expected_faults"});
   Scenario s;
   s.name = text_at(root, "name", true);
   s.description = text_at(root, "description", false);

@@ -65,7 +65,9 @@ ParsedCommandLine parse_command_line(const std::vector<std::string>& args) {
   Options o;
   std::string controllers;
   bool have_seed = false;
-  const auto refuse = [](std::string why) { return ParsedCommandLine{std::nullopt, std::move(why)}; };
+  const auto refuse = [](std::string why) {
+    return ParsedCommandLine{std::nullopt, std::move(why)};
+  };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {

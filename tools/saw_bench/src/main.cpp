@@ -1,8 +1,10 @@
 // saw-bench: the firmware on the simulated board in front of the virtual sawmill, one
 // scenario or a random population at a time (docs/bench.md).
-#include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -22,106 +24,117 @@ constexpr const char* kPaperScenario = SAW_SOURCE_DIR "/tools/scenarios/paper-fi
 int run_single(const bench::Options& o) {
   const auto load = plant_sim::load_scenario_file(o.scenario_path);
   if (!load.scenario) {
-    std::fprintf(stderr, "saw-bench: %s\n", load.error.c_str());
+    std::cerr << "saw-bench: " << load.error << '\n';
     return kExitUsage;
   }
   const plant_sim::Scenario& s = *load.scenario;
   if (const std::string unknown = bench::unknown_fault_names(s); !unknown.empty()) {
-    std::fprintf(stderr, "saw-bench: %s: expected_faults: not a fault name: %s\n",
-                 o.scenario_path.c_str(), unknown.c_str());
+    std::cerr << "saw-bench: " << o.scenario_path
+              << ": expected_faults: not a fault name: " << unknown << '\n';
     return kExitUsage;
   }
   const bench::Controller c = o.controllers.front();
   const bench::RunResult r = bench::run_scenario(s, c, true, o.settings);
   const std::string written = bench::write_run_outputs(r, s, c, o.target, o.out_dir, o.plot);
   const bench::Metrics& m = r.metrics;
-  std::printf(
-      "%s %s: throughput %.3f (cut %.2f s, limit %.2f s), rms error %.3f A, peak %.2f A, "
-      "overcurrent %.3f A s, K_j error %.3f, faults %zu, %.0fx real time\n",
-      s.name.c_str(), bench::name(c), m.throughput_ratio, m.cut_time_s, m.oracle_cut_time_s,
-      m.current_rms_error_a, m.current_peak_a, m.overcurrent_a_s, m.kj_rms_rel_error,
-      r.faults.size(), r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0);
+  std::cout << std::fixed << s.name << ' ' << bench::name(c) << ": throughput "
+            << std::setprecision(3) << m.throughput_ratio << " (cut " << std::setprecision(2)
+            << m.cut_time_s << " s, limit " << m.oracle_cut_time_s << " s), rms error "
+            << std::setprecision(3) << m.current_rms_error_a << " A, peak " << std::setprecision(2)
+            << m.current_peak_a << " A, overcurrent " << std::setprecision(3) << m.overcurrent_a_s
+            << " A s, K_j error " << m.kj_rms_rel_error << ", faults " << r.faults.size() << ", "
+            << std::setprecision(0) << (r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0)
+            << "x real time\n";
   if (!written.empty()) {
-    std::fprintf(stderr, "saw-bench: %s\n", written.c_str());
+    std::cerr << "saw-bench: " << written << '\n';
     return kExitRunFailed;
   }
   if (const std::string why = bench::verdict(r, s); !why.empty()) {
-    std::fprintf(stderr, "saw-bench: run failed: %s\n", why.c_str());
+    std::cerr << "saw-bench: run failed: " << why << '\n';
     return kExitRunFailed;
   }
   return kExitOk;
 }
 
+void print_population(const bench::Options& o, const bench::PopulationResult& p,
+                      const nlohmann::json& j) {
+  std::cout << std::fixed << std::setprecision(1) << o.population << " logs x "
+            << o.controllers.size() << " controllers in " << p.wall_time_s << " s on " << o.threads
+            << " threads (" << std::setprecision(0) << p.sim_time_s / p.wall_time_s / o.threads
+            << "x real time per thread)\n";
+  // failed: runs with a stopping fault or an incomplete cycle (failed-logs/ keeps the logs).
+  std::cout << std::left << std::setw(15) << "controller" << std::right;
+  for (const char* h : {"thr mean", "thr p5", "thr worst", "over p95 As", "rms mean A", "failed"}) {
+    std::cout << std::setw(12) << h;
+  }
+  std::cout << '\n' << std::setprecision(3);
+  for (const bench::Controller c : o.controllers) {
+    const auto& cj = j["controllers"][bench::name(c)];
+    const auto& mj = cj["metrics"];
+    std::cout << std::left << std::setw(15) << bench::name(c) << std::right << std::setw(12)
+              << mj["throughput_ratio"]["mean"].get<double>() << std::setw(12)
+              << mj["throughput_ratio"]["p5"].get<double>() << std::setw(12)
+              << mj["throughput_ratio"]["worst"].get<double>() << std::setw(12)
+              << mj["overcurrent_a_s"]["p95"].get<double>() << std::setw(12)
+              << mj["current_rms_error_a"]["mean"].get<double>() << std::setw(12)
+              << cj["failures"].size() << '\n';
+  }
+}
+
 int run_population(const bench::Options& o) {
   const auto paper = plant_sim::load_scenario_file(kPaperScenario);
   if (!paper.scenario) {
-    std::fprintf(stderr, "saw-bench: %s\n", paper.error.c_str());
+    std::cerr << "saw-bench: " << paper.error << '\n';
     return kExitRunFailed;
   }
   const bench::PopulationResult p = bench::run_population(o.population, o.seed, o.controllers,
                                                           o.threads, *paper.scenario, o.settings);
+  const nlohmann::json j = bench::population_json(p, o.seed);
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
   std::ofstream json(o.out_dir + "/population.json");
-  json << bench::population_json(p, o.seed).dump(2) << '\n';
+  json << j.dump(2) << '\n';
   std::ofstream csv(o.out_dir + "/population.csv");
   bench::write_population_csv(p, csv);
-  if (ec || !json || !csv) {
-    std::fprintf(stderr, "saw-bench: %s: cannot write the population files\n", o.out_dir.c_str());
-    return kExitRunFailed;
-  }
   // Every log with a failed run, as a scenario file to rerun with --scenario.
+  bool logs_written = true;
   for (const auto& run : p.runs) {
     if (!run.failure.empty()) {
       const auto& log = p.logs[static_cast<std::size_t>(run.log_index)];
       std::filesystem::create_directories(o.out_dir + "/failed-logs", ec);
       std::ofstream out(o.out_dir + "/failed-logs/" + log.name + ".json");
       out << bench::scenario_json(log).dump(2) << '\n';
+      logs_written = logs_written && static_cast<bool>(out);
     }
   }
-  const nlohmann::json j = bench::population_json(p, o.seed);
-  std::printf("%d logs x %zu controllers in %.1f s on %d threads (%.0fx real time per thread)\n",
-              o.population, o.controllers.size(), p.wall_time_s, o.threads,
-              p.sim_time_s / p.wall_time_s / o.threads);
-  std::printf("%-14s %10s %10s %10s %12s %12s %8s\n", "controller", "thr mean", "thr p5",
-              "thr worst", "over p95 As", "rms mean A", "failed");
-  // failed: runs with a stopping fault or an incomplete cycle (failed-logs/ keeps the logs).
-  for (const bench::Controller c : o.controllers) {
-    const auto& mj = j["controllers"][bench::name(c)]["metrics"];
-    std::printf("%-14s %10.3f %10.3f %10.3f %12.3f %12.3f %8zu\n", bench::name(c),
-                mj["throughput_ratio"]["mean"].get<double>(),
-                mj["throughput_ratio"]["p5"].get<double>(),
-                mj["throughput_ratio"]["worst"].get<double>(),
-                mj["overcurrent_a_s"]["p95"].get<double>(),
-                mj["current_rms_error_a"]["mean"].get<double>(),
-                j["controllers"][bench::name(c)]["failures"].size());
+  if (ec || !json || !csv || !logs_written) {
+    std::cerr << "saw-bench: " << o.out_dir << ": cannot write the population files\n";
+    return kExitRunFailed;
   }
-  std::printf("wrote %s/population.json and population.csv\n", o.out_dir.c_str());
+  print_population(o, p, j);
+  std::cout << "wrote " << o.out_dir << "/population.json and population.csv\n";
   // A trip on a random log is a result, counted above; a run that could not be set up
   // means the bench itself is broken.
   for (const auto& run : p.runs) {
     if (!run.result.error.empty()) {
-      std::fprintf(stderr, "saw-bench: log %d, %s: %s\n", run.log_index,
-                   bench::name(run.controller), run.result.error.c_str());
+      std::cerr << "saw-bench: log " << run.log_index << ", " << bench::name(run.controller) << ": "
+                << run.result.error << '\n';
       return kExitRunFailed;
     }
   }
   return kExitOk;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const std::vector<std::string> args(argv + 1, argv + argc);
+int run(const std::vector<std::string>& args) {
   const bench::ParsedCommandLine parsed = bench::parse_command_line(args);
   if (!parsed.options) {
-    std::fprintf(stderr, "saw-bench: %s\n%s", parsed.error.c_str(), bench::usage_text());
+    std::cerr << "saw-bench: " << parsed.error << '\n' << bench::usage_text();
     return kExitUsage;
   }
   const bench::Options& o = *parsed.options;
   switch (o.mode) {
     case bench::Mode::help:
-      std::fputs(bench::usage_text(), stdout);
+      std::cout << bench::usage_text();
       return kExitOk;
     case bench::Mode::population:
       return run_population(o);
@@ -129,4 +142,18 @@ int main(int argc, char** argv) {
       return run_single(o);
   }
   return kExitUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::exception& e) {
+    // The bench's own failure (out of memory, a file system error): never a silent one.
+    std::cerr << "saw-bench: " << e.what() << '\n';
+  } catch (...) {
+    std::cerr << "saw-bench: unknown error\n";
+  }
+  return kExitRunFailed;
 }

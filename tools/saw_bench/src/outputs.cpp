@@ -1,7 +1,6 @@
 #include "bench/outputs.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -163,15 +162,16 @@ nlohmann::json scenario_json(const plant_sim::Scenario& s) {
 
 void write_trace_csv(const RunResult& r, std::ostream& out) {
   out << "time_s,state,position_m,feed_m_min,load_current_a,setpoint_a,kj_estimate_a_per_rpm,"
-         "p0,p1,p2,faults_hex,true_x_m,true_feed_m_min,true_load_current_a,true_kj_a_per_rpm,oracle_feed_m_min\n";
-  char faults[16];
+         "p0,p1,p2,faults_hex,true_x_m,true_feed_m_min,true_load_current_a,true_kj_a_per_rpm,"
+         "oracle_feed_m_min\n";
   for (const TraceRow& t : r.trace) {
-    std::snprintf(faults, sizeof faults, "%x", static_cast<unsigned>(t.faults));
+    std::ostringstream faults;
+    faults << std::hex << t.faults;
     out << t.time_s << ',' << t.state << ',' << t.position_m << ',' << t.feed_m_min << ','
-        << t.load_current_a << ',' << t.setpoint_a << ',' << t.kj_estimate_a_per_rpm << ','
-        << t.p0 << ',' << t.p1 << ',' << t.p2 << ',' << faults << ',' << t.true_x_m << ','
-        << t.true_feed_m_min << ',' << t.true_load_current_a << ',' << t.true_kj_a_per_rpm
-        << ',' << t.oracle_feed_m_min << '\n';
+        << t.load_current_a << ',' << t.setpoint_a << ',' << t.kj_estimate_a_per_rpm << ',' << t.p0
+        << ',' << t.p1 << ',' << t.p2 << ',' << faults.str() << ',' << t.true_x_m << ','
+        << t.true_feed_m_min << ',' << t.true_load_current_a << ',' << t.true_kj_a_per_rpm << ','
+        << t.oracle_feed_m_min << '\n';
   }
 }
 
@@ -200,8 +200,8 @@ std::string plot_script(const plant_sim::Scenario& s, Controller c, const RunLim
   g << "set label " << id << " 'entry' at " << limits.entry_length_m / 2.0
     << ", graph 0.06 center\n";
   for (const auto& k : s.log.knots) {
-    g << "set object " << ++id << " rect from " << k.at_m << ", graph 0 to "
-      << k.at_m + k.length_m << ", graph 1 fc rgb '#f3c9a0' fs solid 0.8 noborder behind\n";
+    g << "set object " << ++id << " rect from " << k.at_m << ", graph 0 to " << k.at_m + k.length_m
+      << ", graph 1 fc rgb '#f3c9a0' fs solid 0.8 noborder behind\n";
     g << "set label " << id << " sprintf('knot x%.1f', " << k.hardness << ") at "
       << k.at_m + k.length_m << ", graph 0.93 offset 0.5,0\n";
   }

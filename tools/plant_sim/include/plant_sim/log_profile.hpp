@@ -20,7 +20,7 @@ class LogProfile {
   double kj_a_per_rpm(double x_m) const;
   bool in_wood(double x_m) const { return x_m >= 0.0 && x_m <= log_.length_m; }
 
-    // Every x in [0, L] where K_j is not smooth, sorted, 0 and L included: the knot edges
+  // Every x in [0, L] where K_j is not smooth, sorted, 0 and L included: the knot edges
   // and the hardness profile's points. Between two of them K_j is a quadratic in x.
   std::vector<double> breakpoints_m() const;
   // Largest K_j over the log (knots included or not), on a 1 mm grid plus every knot edge.

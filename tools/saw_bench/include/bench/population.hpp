@@ -44,8 +44,8 @@ Distribution distribution(std::vector<double> values, bool higher_is_better);
 struct PopulationRun {
   int log_index = 0;
   Controller controller = Controller::self_tuning;
-  RunResult result;    // without its trace
-  std::string failure; // verdict(); empty when the run passed
+  RunResult result;     // without its trace
+  std::string failure;  // verdict(); empty when the run passed
 };
 
 struct PopulationResult {
