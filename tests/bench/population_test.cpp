@@ -128,3 +128,24 @@ TEST(Population, RunsEveryLogThroughEveryControllerTheSameOnAnyThreadCount) {
 }
 
 }  // namespace
+
+namespace {
+
+// The comparison on a smaller sample (docs/bench.md has the 1000-log figures):
+// adapting K_j wins on throughput, and on the overcurrent tail by far.
+TEST(Population, SelfTuningBeatsTheFixedPidOnRandomLogs) {
+  const auto saw = paper();
+  const auto p = bench::run_population(
+      100, 1, {bench::Controller::self_tuning, bench::Controller::fixed_pid}, 2, saw);
+  const auto j = bench::population_json(p, 1);
+  const auto& self = j["controllers"]["self-tuning"];
+  const auto& fixed = j["controllers"]["fixed-pid"];
+  EXPECT_GT(self["metrics"]["throughput_ratio"]["mean"].get<double>(),
+            fixed["metrics"]["throughput_ratio"]["mean"].get<double>());
+  EXPECT_LE(self["metrics"]["overcurrent_a_s"]["p95"].get<double>(),
+            fixed["metrics"]["overcurrent_a_s"]["p95"].get<double>());
+  EXPECT_EQ(self["failures"].size(), 0U) << self["failures"].dump();
+  EXPECT_GT(self["metrics"]["throughput_ratio"]["p5"].get<double>(), 0.95);
+}
+
+}  // namespace
