@@ -70,7 +70,9 @@ struct Config {
   // Machine geometry.
   float loading_to_entry_m = 2.35F;    // loading cam to entry cam
   float face_beam_to_blade_m = 0.02F;  // log-face photocell ahead of the cutting line
-  float tail_warning_m = 0.10F;        // the tail sensor fires this far before the exit
+  // The tail sensor fires this far before the exit: the braking distance from the 80 m/min
+  // feed limit (v²/2a + v T_N = 0.40 m), so that every cut can end just past the exit.
+  float tail_warning_m = 0.40F;
   float cam_half_width_m = 0.02F;
   float feed_per_rpm_m_s = 0.00098F;  // K1
 };

@@ -17,7 +17,7 @@ struct CarriageGeometry {
   double entry_gap_m = 0.15;               // entry point: log face this far before the blade
   double position_sensor_band_m = 0.02;    // +- window of the loading and entry cams
   double face_beam_before_blade_m = 0.02;  // photocell just upstream of the blade
-  double tail_warning_m = 0.10;            // tail sensor: tail this close to leaving
+  double tail_warning_m = 0.40;            // tail sensor: tail this close to leaving
   double reverse_limit_m = -0.30;
   double forward_limit_margin_m = 0.30;  // beyond blade + longest log
   double end_stop_overtravel_m = 0.80;   // hard stops beyond each limit switch (docs/plant.md)
