@@ -241,7 +241,8 @@ void CarriageCycle::step_cut(const CycleInputs& in, const Config& c, CycleOutput
 
 // Ended by the tail sensor, the stop follows a braking profile to stop_at_m_ and creeps
 // the last of it, so the board is sawn through whatever the speed loop's lag and the
-// feed were: a stop planned once at the trigger fell short by up to 3 cm at 35 m/min.
+// feed were: a stop planned once at the trigger fell 2.6 cm short of its point (6 mm short of
+// the exit) at 35 m/min.
 // Ended by the current alone, the exit is not known and it stops at once.
 void CarriageCycle::step_tail_stop(const CycleInputs& in, const Config& c, bool still,
                                    CycleOutputs& out) {

@@ -1,6 +1,6 @@
 // The simulated board in front of the virtual sawmill: every HAL interface the firmware
 // needs, and the test's handles on time, the plant and the fakes. Advancing the board's
-// clock advances the plant in fixed 0.1 ms steps and fires the timers when due.
+// clock advances the plant in fixed 0.5 ms steps (plant_sim::kStepS) and fires the timers when due.
 #pragma once
 
 #include "board/sim/board.hpp"
@@ -39,6 +39,7 @@ class SimBoard {
   hal::DigitalInput& forward_limit() { return forward_limit_; }
   hal::DigitalInput& reverse_limit() { return reverse_limit_; }
   hal::Clock& clock() { return clock_; }
+  SimClock& sim_clock() { return clock_; }
   SimTimer& speed_loop_timer() { return speed_timer_; }
   SimTimer& load_loop_timer() { return load_timer_; }
   SimSerialPort& operator_link() { return serial_; }

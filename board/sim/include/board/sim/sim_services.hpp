@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "board/sim/board.hpp"
@@ -17,10 +18,19 @@ class SimClock final : public hal::Clock {
  public:
   void advance(hal::Duration d) { now_ = now_ + d; }
   hal::Instant current() const { return now_; }
+  // Called at every read by the firmware, before the time is taken: the one place a test
+  // can make time pass inside a handler, and so act out an interrupt that preempts it.
+  void on_read(std::function<void()> hook) { hook_ = std::move(hook); }
 
  private:
-  hal::Instant do_now() override { return now_; }
+  hal::Instant do_now() override {
+    if (hook_) {
+      hook_();
+    }
+    return now_;
+  }
   hal::Instant now_{};
+  std::function<void()> hook_;
 };
 
 class SimTimer final : public hal::PeriodicTimer {
@@ -36,9 +46,12 @@ class SimTimer final : public hal::PeriodicTimer {
   void fire() {
     next_ = next_ + period_;
     ++fired_;
+    ++depth_;
     callback_();
+    --depth_;
   }
   std::uint64_t fired() const { return fired_; }
+  bool in_handler() const { return depth_ > 0; }
 
  private:
   hal::Status do_start(hal::Duration period, hal::Callback callback) override {
@@ -60,6 +73,7 @@ class SimTimer final : public hal::PeriodicTimer {
   hal::Instant next_{};
   bool running_ = false;
   std::uint64_t fired_ = 0;
+  int depth_ = 0;
 };
 
 // A fixed-capacity byte ring.
