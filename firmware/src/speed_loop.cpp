@@ -104,10 +104,24 @@ void Firmware::fast_checks(const FastInputs& in) {
     faults_.raise(Fault::saw_current_sensor);
   }
   // Tachometer: at a rail, frozen while the drive pushes, no speed under a large current,
-  // or running against the engaged direction.
+  // or running against the engaged direction. Frozen counts the charge the drive pushes
+  // while the reading does not move by one count: the armature current above a quarter
+  // of tach_lost_current_a, integrated. A live tachometer moves under that push (2 rpm
+  // per tick at 10 A), so only a lost one or a stalled carriage stays. The charge limit is
+  // the lost rule's own (tach_lost_current_a x 3/4 for tach_lost_time_s, 9 A s), so the
+  // drive's full 80 A finds a lost tachometer in 0.13 s. Consecutive ticks of a large
+  // current alone miss it: unloaded, a carriage running blind reaches the voltage limit
+  // and its current falls away within 0.3 s (it was never caught in a return).
   const bool tach_rail = in.tach_counts == 0 || in.tach_counts >= kRailHigh;
-  const bool pushing = control::abs(in.armature_current_a) > 0.25F * c.tach_lost_current_a;
-  const bool tach_frozen = in.tach_counts == last_tach_counts_ && pushing && computer;
+  const float pushing_a = 0.25F * c.tach_lost_current_a;
+  if (in.tach_counts != last_tach_counts_ || !computer) {
+    tach_frozen_charge_as_ = 0.0F;
+  } else {
+    tach_frozen_charge_as_ +=
+        control::max(0.0F, control::abs(in.armature_current_a) - pushing_a) * kDt;
+  }
+  const bool tach_frozen =
+      tach_frozen_charge_as_ > (c.tach_lost_current_a - pushing_a) * c.tach_lost_time_s;
   const bool lost = control::abs(in.armature_current_a) > c.tach_lost_current_a &&
                     control::abs(in.speed_rpm) < c.standstill_rpm && computer;
   const Direction engaged = interlock_.engaged();
@@ -115,7 +129,7 @@ void Firmware::fast_checks(const FastInputs& in) {
   const bool backwards = (engaged == Direction::forward && in.speed_rpm < -backwards_rpm) ||
                          (engaged == Direction::reverse && in.speed_rpm > backwards_rpm);
   if (tach_rail_.update(tach_rail, 3) ||
-      tach_stuck_.update(tach_frozen, ticks_for(c.sensor_stuck_time_s)) ||
+      tach_frozen ||
       tach_lost_.update(lost, ticks_for(c.tach_lost_time_s)) ||
       tach_backwards_.update(backwards, ticks_for(0.1F))) {
     faults_.raise(Fault::tachometer);

@@ -26,16 +26,40 @@ class FaultFixture : public Base {
  protected:
   void SetUp() override { sim_.ready_to_start(); }
 
-  // Starts a cycle and runs until `state` (and, for the cut, a metre into the log).
+  // Drives the cycle into `state` the way an operator would: START and wait (for the cut,
+  // a metre into the log); DONE at the entry for the return to loading; HOLD in the cut;
+  // STOP in the approach.
   void run_to(CycleState state) {
+    if (state == CycleState::idle) {
+      return;
+    }
     ASSERT_EQ(sim_.command("START"), "OK");
-    ASSERT_TRUE(sim_.run_until(
-        [&] {
-          return sim_.state() == state &&
-                 (state != CycleState::cut || sim_.plant().truth().cut_position_m > 1.0);
-        },
-        60.0))
-        << "never reached " << firmware::name(state);
+    const auto wait_for = [&](CycleState s) {
+      ASSERT_TRUE(sim_.run_until(
+          [&] {
+            return sim_.state() == s &&
+                   (s != CycleState::cut || sim_.plant().truth().cut_position_m > 1.0);
+          },
+          60.0))
+          << "never reached " << firmware::name(s);
+    };
+    switch (state) {
+      case CycleState::return_to_loading:
+        wait_for(CycleState::set_next_board);
+        ASSERT_EQ(sim_.command("DONE"), "OK");
+        break;
+      case CycleState::hold:
+        wait_for(CycleState::cut);
+        ASSERT_EQ(sim_.command("HOLD"), "OK");
+        break;
+      case CycleState::stopped:
+        wait_for(CycleState::approach);
+        ASSERT_EQ(sim_.command("STOP"), "OK");
+        break;
+      default:
+        break;
+    }
+    wait_for(state);
   }
 
   bool drive_released() const {
@@ -62,12 +86,23 @@ class FaultFixture : public Base {
 };
 
 using Faults = FaultFixture<testing::Test>;
+
+// An emergency stop or a lost drive can happen whatever the carriage does (in the backup
+// the analog regulator drives, and the hard-wired chain stops it without the computer).
+const CycleState kEveryStateItCanOccurIn[] = {
+    CycleState::idle,           CycleState::approach,
+    CycleState::entry,          CycleState::cut,
+    CycleState::tail_stop,      CycleState::return_to_entry,
+    CycleState::set_next_board, CycleState::return_to_loading,
+    CycleState::hold,           CycleState::stopped};
+
+std::string state_name(const testing::TestParamInfo<CycleState>& param_info) {
+  return firmware::name(param_info.param);
+}
 class EmergencyStopInEveryState : public FaultFixture<testing::TestWithParam<CycleState>> {};
 
 TEST_P(EmergencyStopInEveryState, DropsTheDriveWithinOnePeriodAndStops) {
-  if (this->GetParam() != CycleState::idle) {
-    run_to(this->GetParam());
-  }
+  run_to(this->GetParam());
   sim_.plant().console().emergency_stop = true;
   const int took =
       ms_until([&] { return drive_released() && latched(Fault::emergency_stop); }, 100);
@@ -87,18 +122,12 @@ TEST_P(EmergencyStopInEveryState, DropsTheDriveWithinOnePeriodAndStops) {
 }
 
 INSTANTIATE_TEST_SUITE_P(States, EmergencyStopInEveryState,
-                         testing::Values(CycleState::idle, CycleState::approach, CycleState::entry,
-                                         CycleState::cut, CycleState::return_to_entry),
-                         [](const testing::TestParamInfo<CycleState>& param_info) {
-                           return std::string(firmware::name(param_info.param));
-                         });
+                         testing::ValuesIn(kEveryStateItCanOccurIn), state_name);
 
 class DriveReadyLostInEveryState : public FaultFixture<testing::TestWithParam<CycleState>> {};
 
 TEST_P(DriveReadyLostInEveryState, DropsTheDrive) {
-  if (this->GetParam() != CycleState::idle) {
-    run_to(this->GetParam());
-  }
+  run_to(this->GetParam());
   sim_.plant().drive().set_faulted(true);
   const int took =
       ms_until([&] { return drive_released() && latched(Fault::drive_not_ready); }, 100);
@@ -108,21 +137,31 @@ TEST_P(DriveReadyLostInEveryState, DropsTheDrive) {
 }
 
 INSTANTIATE_TEST_SUITE_P(States, DriveReadyLostInEveryState,
-                         testing::Values(CycleState::idle, CycleState::approach, CycleState::entry,
-                                         CycleState::cut, CycleState::return_to_entry),
-                         [](const testing::TestParamInfo<CycleState>& param_info) {
-                           return std::string(firmware::name(param_info.param));
-                         });
+                         testing::ValuesIn(kEveryStateItCanOccurIn), state_name);
 
-TEST_F(Faults, OvercurrentTripsAfterItsTimeAndBrakesToStandstill) {
-  run_to(CycleState::cut);
-  // The saw current reads 12 A above the truth: a hard knot the loop cannot see coming.
-  sim_.board().saw_current_fake().set_fault([](double a) { return a + 12.0; });
+class OvercurrentWhileCutting : public FaultFixture<testing::TestWithParam<CycleState>> {};
+
+TEST_P(OvercurrentWhileCutting, TripsAfterItsTimeAndBrakesToStandstill) {
+  run_to(this->GetParam());
+  // The saw current reads 25 A above the truth: a knot far harder than the loop can ride.
+  sim_.board().saw_current_fake().set_fault([](double a) { return a + 25.0; });
   const double trip_ms = ms(firmware::Config{}.overcurrent_time_s);
   const int took = ms_until([&] { return latched(Fault::overcurrent); }, 1000);
   ASSERT_GE(took, 0);
   EXPECT_GE(took, trip_ms - kPeriodMs);                      // not before its time ...
   EXPECT_LE(took, trip_ms + budget_ms(Fault::overcurrent));  // ... nor later than its budget
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
+  EXPECT_EQ(sim_.plant().truth().speed_rpm, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(States, OvercurrentWhileCutting,
+                         testing::Values(CycleState::entry, CycleState::cut, CycleState::tail_stop),
+                         state_name);
+
+TEST_F(Faults, OvercurrentInTheCutBrakesAtTheBrakingRate) {
+  run_to(CycleState::cut);
+  sim_.board().saw_current_fake().set_fault([](double a) { return a + 12.0; });
+  ASSERT_GE(ms_until([&] { return latched(Fault::overcurrent); }, 1000), 0);
   // Immediate stop with the drive still engaged, braking at the braking rate.
   const double speed = sim_.plant().truth().speed_rpm;
   sim_.run_for_ms(100);
@@ -145,9 +184,7 @@ TEST_P(SawSensorOpenWhileCutting, HandsOverToTheBackup) {
 
 INSTANTIATE_TEST_SUITE_P(States, SawSensorOpenWhileCutting,
                          testing::Values(CycleState::approach, CycleState::entry, CycleState::cut),
-                         [](const testing::TestParamInfo<CycleState>& param_info) {
-                           return std::string(firmware::name(param_info.param));
-                         });
+                         state_name);
 
 TEST_F(Faults, SawCurrentSensorReadingBelowNoLoadIsImplausible) {
   run_to(CycleState::cut);
@@ -167,24 +204,41 @@ TEST_F(Faults, SawCurrentSensorStuckWhileTheFeedMovesIsDetected) {
   EXPECT_LE(took, ms(firmware::Config{}.sensor_stuck_time_s) + 1000.0);
 }
 
-TEST_F(Faults, LostTachometerDropsTheDrive) {
-  run_to(CycleState::cut);
+class TachometerWhileMoving : public FaultFixture<testing::TestWithParam<CycleState>> {};
+
+TEST_P(TachometerWhileMoving, LostDropsTheDrive) {
+  run_to(this->GetParam());
+  // Once under way: a return begins at standstill, in the direction dead time.
+  ASSERT_TRUE(
+      sim_.run_until([&] { return std::abs(sim_.plant().truth().speed_rpm) > 100.0; }, 5.0));
   sim_.board().tachometer_fake().set_fault([](double) { return 0.0; });  // reads standstill
   const int took = ms_until([&] { return latched(Fault::tachometer); }, 2000);
   ASSERT_GE(took, 0);
-  // The PI drives the current up at once; the lost-tachometer time runs from there.
-  EXPECT_LE(took, ms(firmware::Config{}.tach_lost_time_s) + 100.0 + budget_ms(Fault::tachometer));
+  // The PI drives the current up at once, and unloaded the carriage runs away towards
+  // the voltage limit: found by the charge pushed against a frozen reading (speed_loop.cpp)
+  // within the lost-tachometer time, loaded or not.
+  EXPECT_LE(took, ms(firmware::Config{}.tach_lost_time_s) + budget_ms(Fault::tachometer));
   sim_.run_for_ms(10);
   EXPECT_TRUE(drive_released());  // without speed feedback the drive goes off at once
 }
 
-TEST_F(Faults, ShortedTachometerAtTheRailIsCaughtInThreePeriods) {
-  run_to(CycleState::approach);
+TEST_P(TachometerWhileMoving, ShortedAtTheRailIsCaughtInThreePeriods) {
+  run_to(this->GetParam());
+  ASSERT_TRUE(
+      sim_.run_until([&] { return std::abs(sim_.plant().truth().speed_rpm) > 100.0; }, 5.0));
   sim_.board().tachometer_fake().set_fault([](double) { return 5000.0; });  // full scale
   const int took = ms_until([&] { return latched(Fault::tachometer); }, 200);
   ASSERT_GE(took, 0);
   EXPECT_LE(took, 3 * kPeriodMs + budget_ms(Fault::tachometer));
+  sim_.run_for_ms(10);
+  EXPECT_TRUE(drive_released());
 }
+
+INSTANTIATE_TEST_SUITE_P(States, TachometerWhileMoving,
+                         testing::Values(CycleState::approach, CycleState::entry, CycleState::cut,
+                                         CycleState::return_to_entry,
+                                         CycleState::return_to_loading),
+                         state_name);
 
 TEST_F(Faults, EstimatorThatCannotStartInTheEntryHandsOverToTheBackup) {
   run_to(CycleState::entry);

@@ -89,7 +89,7 @@ class Firmware {
   Debounce saw_stuck_{};
   Debounce tach_rail_{};
   Debounce tach_lost_{};
-  Debounce tach_stuck_{};
+  float tach_frozen_charge_as_ = 0.0F;  // A s pushed while the tachometer reads the same count
   Debounce tach_backwards_{};
   Debounce drive_not_ready_{};
   hal::Counts last_saw_counts_ = 0;
