@@ -56,7 +56,10 @@ class EventLog {
   std::uint64_t dropped_ = 0;
 };
 
-inline constexpr std::size_t kEventLogCapacity = 1U << 16U;
+// 4096 events (64 KiB): the last 20 s of DAC writes at 5 ms, with every pin change;
+// older events are dropped and counted. At 1 MiB every bench run zeroed and faulted in
+// 256 pages it never used.
+inline constexpr std::size_t kEventLogCapacity = 1U << 12U;
 using OutputEventLog = EventLog<kEventLogCapacity>;
 
 }  // namespace board::sim
