@@ -128,8 +128,7 @@ void Firmware::fast_checks(const FastInputs& in) {
   const float backwards_rpm = 20.0F;
   const bool backwards = (engaged == Direction::forward && in.speed_rpm < -backwards_rpm) ||
                          (engaged == Direction::reverse && in.speed_rpm > backwards_rpm);
-  if (tach_rail_.update(tach_rail, 3) ||
-      tach_frozen ||
+  if (tach_rail_.update(tach_rail, 3) || tach_frozen ||
       tach_lost_.update(lost, ticks_for(c.tach_lost_time_s)) ||
       tach_backwards_.update(backwards, ticks_for(0.1F))) {
     faults_.raise(Fault::tachometer);
