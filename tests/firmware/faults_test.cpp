@@ -273,15 +273,74 @@ TEST_F(Faults, ALateSpeedTickIsAnOverrun) {
   EXPECT_LE(took, budget_ms(Fault::loop_overrun));
 }
 
-TEST_F(Faults, RemoteControlWithoutCommandsTimesOutAndStops) {
+class RemoteControlSilent : public FaultFixture<testing::TestWithParam<CycleState>> {};
+
+TEST_P(RemoteControlSilent, TimesOutAndStops) {
   ASSERT_EQ(sim_.command("REMOTE ON"), "OK remote on");
-  run_to(CycleState::approach);
+  // The remote host keeps the session alive on the way there (a PING every 0.5 s) ...
+  int since_ping_ms = 0;
+  sim_.on_step([&] {
+    if (++since_ping_ms >= 500) {
+      since_ping_ms = 0;
+      sim_.inject({'P', 'I', 'N', 'G', '\n'});
+    }
+  });
+  run_to(this->GetParam());
+  sim_.on_step(nullptr);
+  ASSERT_FALSE(latched(Fault::link_timeout));
+  // ... and falls silent here.
   const double timeout_ms = ms(firmware::Config{}.link_timeout_s);
   const int took = ms_until([&] { return latched(Fault::link_timeout); }, 5000);
   ASSERT_GE(took, 0);
   EXPECT_LE(took, timeout_ms + budget_ms(Fault::link_timeout));
   ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
 }
+
+INSTANTIATE_TEST_SUITE_P(States, RemoteControlSilent,
+                         testing::Values(CycleState::approach, CycleState::cut,
+                                         CycleState::return_to_entry),
+                         state_name);
+
+class MissedLoadDeadline : public FaultFixture<testing::TestWithParam<CycleState>> {};
+
+// A 40 ms window seen twice (the 40 ms interrupt fired again without a new window), and
+// a 40 ms tick that runs over half its period (the 5 ms ticks meanwhile preempt it).
+TEST_P(MissedLoadDeadline, ARepeatedWindowHandsOverToTheBackup) {
+  run_to(this->GetParam());
+  sim_.board().load_loop_timer().fire();  // the same window again
+  const int took = ms_until([&] { return !sim_.board().plant_commands().computer_selected; }, 200);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, budget_ms(Fault::loop_overrun));
+  EXPECT_TRUE(latched(Fault::loop_overrun));
+}
+
+TEST_P(MissedLoadDeadline, ALongLoadTickHandsOverToTheBackup) {
+  run_to(this->GetParam());
+  auto& board = sim_.board();
+  bool stretched = false;
+  int reads = 0;
+  board.sim_clock().on_read([&] {
+    // The tick reads the clock where it starts and where it ends: the time passes in
+    // between, before the second read.
+    if (!stretched && board.load_loop_timer().in_handler() &&
+        !board.speed_loop_timer().in_handler() && ++reads == 2) {
+      stretched = true;
+      board.advance(hal::Duration::milliseconds(25));  // 25 ms of 40 ms work
+    }
+  });
+  const int took = ms_until([&] { return !board.plant_commands().computer_selected; }, 200);
+  board.sim_clock().on_read(nullptr);
+  ASSERT_TRUE(stretched);
+  ASSERT_GE(took, 0);
+  // Found at the end of the long tick, handed over within the budget after it.
+  EXPECT_LE(took, 40.0 + 25.0 + budget_ms(Fault::loop_overrun));
+  EXPECT_TRUE(latched(Fault::loop_overrun));
+}
+
+INSTANTIATE_TEST_SUITE_P(States, MissedLoadDeadline,
+                         testing::Values(CycleState::approach, CycleState::entry, CycleState::cut,
+                                         CycleState::return_to_entry),
+                         state_name);
 
 TEST_F(Faults, RemoteControlWithCommandsKeepsGoing) {
   ASSERT_EQ(sim_.command("REMOTE ON"), "OK remote on");
@@ -293,14 +352,29 @@ TEST_F(Faults, RemoteControlWithCommandsKeepsGoing) {
   EXPECT_FALSE(latched(Fault::link_timeout));
 }
 
-TEST_F(Faults, ATravelLimitIsAnImmediateStop) {
-  run_to(CycleState::approach);
-  sim_.board().forward_limit_fake().set_fault([](bool) { return true; });
+class TravelLimitWhileMoving : public FaultFixture<testing::TestWithParam<CycleState>> {};
+
+// The end-of-travel switch ahead of the motion: the forward one on the way to the saw,
+// the reverse one on the way back.
+TEST_P(TravelLimitWhileMoving, IsAnImmediateStop) {
+  run_to(this->GetParam());
+  const bool backwards = this->GetParam() == CycleState::return_to_entry ||
+                         this->GetParam() == CycleState::return_to_loading;
+  auto& limit = backwards ? sim_.board().reverse_limit_fake() : sim_.board().forward_limit_fake();
+  limit.set_fault([](bool) { return true; });
   const int took = ms_until([&] { return latched(Fault::travel_limit); }, 50);
   ASSERT_GE(took, 0);
   EXPECT_LE(took, budget_ms(Fault::travel_limit));
   ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
+  sim_.run_for_ms(500);  // "stopped" is below standstill_rpm; the carriage then rests
+  EXPECT_EQ(sim_.plant().truth().speed_rpm, 0.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(States, TravelLimitWhileMoving,
+                         testing::Values(CycleState::approach, CycleState::entry, CycleState::cut,
+                                         CycleState::return_to_entry,
+                                         CycleState::return_to_loading),
+                         state_name);
 
 TEST_F(Faults, NoLogFaceAtTheBladeStopsTheEntry) {
   sim_.board().log_face_fake().set_fault([](bool) { return false; });

@@ -59,6 +59,7 @@ class SimBoard {
   SimDigitalInput& tail_fake() { return tail_; }
   SimDigitalInput& log_face_fake() { return log_face_; }
   SimDigitalInput& forward_limit_fake() { return forward_limit_; }
+  SimDigitalInput& reverse_limit_fake() { return reverse_limit_; }
   SimDigitalInput& at_entry_fake() { return at_entry_; }
 
   plant_sim::Sawmill& plant() { return plant_; }
