@@ -25,7 +25,7 @@ void Firmware::send(const char* text, std::size_t length) {
 }
 
 void Firmware::reply_ok(const char* text) {
-  char line[160];
+  char line[kMaxLineBytes + 4];
   TextWriter w(line, sizeof(line));
   w.text("OK");
   if (text[0] != '\0') {
@@ -147,7 +147,9 @@ void Firmware::background() {
   // One line at a time: while a command waits for the 5 ms loop, input stays queued in
   // the port, so replies keep the order of the commands.
   std::uint8_t byte = 0;
-  for (std::size_t n = 0; n < kMaxBytesPerCall && !awaiting_reply_ && io_.link.read(&byte, 1) == 1;
+  // Nor while a listing goes out.
+  for (std::size_t n = 0; n < kMaxBytesPerCall && !awaiting_reply_ && listing_ == Listing::none &&
+                          io_.link.read(&byte, 1) == 1;
        ++n) {
     const LineAssembler::Event e = assembler_.feed(byte);
     if (e == LineAssembler::Event::none) {
@@ -162,6 +164,7 @@ void Firmware::background() {
       handle_line(assembler_.line(), assembler_.length());
     }
   }
+  continue_listing();
   drain_records();
   flush_tx();
 }

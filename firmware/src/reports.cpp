@@ -50,41 +50,74 @@ void Firmware::send_faults() {
   reply_ok(w.data());
 }
 
+// PARAMS and LOG answer with a head line, then one line per item. The items go out as
+// the transmit buffer drains (continue_listing(), every background pass), so a listing
+// longer than the buffer loses nothing; input waits until it is done, so no other reply
+// lands in the middle of it.
 void Firmware::send_params() {
-  char text[120];
+  char text[40];
   TextWriter head(text, sizeof(text));
   head.text("count=").unsigned_integer(kParameterCount);
   reply_ok(head.data());
-  for (const ParameterInfo& p : kParameters) {
-    TextWriter w(text, sizeof(text));
-    w.text(p.name).character('=').number(bg_config_.*p.field);
-    w.character(' ').text(p.unit).text(" [").number(p.minimum).text(", ").number(p.maximum);
-    w.character(']');
-    reply_ok(w.data());
-  }
+  listing_ = Listing::params;
+  listing_next_ = 0;
+  listing_end_ = kParameterCount;
 }
 
 void Firmware::send_log() {
-  char text[200];
+  char text[40];
   TextWriter head(text, sizeof(text));
   head.text("count=").unsigned_integer(production_log_.size());
   reply_ok(head.data());
-  for (std::size_t i = 0; i < production_log_.size(); ++i) {
-    const BoardRecord& r = production_log_[i];
-    TextWriter w(text, sizeof(text));
-    w.text("board=").unsigned_integer(r.number);
-    w.text(" length_m=").fixed(r.length_m, 3);
-    w.text(" cut_time_s=").fixed(r.cut_time_s, 2);
-    w.text(" mean_feed_m_min=").fixed(r.mean_feed_m_min, 2);
-    w.text(" min_feed_m_min=").fixed(r.min_feed_m_min, 2);
-    w.text(" peak_current_a=").fixed(r.peak_current_a, 2);
-    w.text(" mean_current_a=").fixed(r.mean_current_a, 2);
-    w.text(" mean_kj=").fixed(r.mean_kj_a_per_rpm, 5);
-    w.text(" max_kj=").fixed(r.max_kj_a_per_rpm, 5);
-    w.text(" faults=");
-    fault_names(w, r.faults);
-    reply_ok(w.data());
+  // By board number, oldest first: boards cut while the listing goes out are not in it.
+  listing_ = Listing::log;
+  listing_end_ = production_log_.total() + 1U;
+  listing_next_ = listing_end_ - production_log_.size();
+}
+
+void Firmware::continue_listing() {
+  while (listing_ != Listing::none && listing_next_ < listing_end_ &&
+         sizeof(tx_) - tx_size_ > kMaxLineBytes + 1) {
+    if (listing_ == Listing::params) {
+      send_parameter_line(kParameters[listing_next_]);
+    } else {
+      // Present unless 32 more boards were cut meanwhile; the ring then dropped it.
+      const std::size_t oldest = production_log_.total() + 1U - production_log_.size();
+      if (listing_next_ >= oldest) {
+        send_board_line(production_log_[listing_next_ - oldest]);
+      }
+    }
+    ++listing_next_;
   }
+  if (listing_next_ >= listing_end_) {
+    listing_ = Listing::none;
+  }
+}
+
+void Firmware::send_parameter_line(const ParameterInfo& p) {
+  char text[kMaxLineBytes];
+  TextWriter w(text, sizeof(text));
+  w.text(p.name).character('=').number(bg_config_.*p.field);
+  w.character(' ').text(p.unit).text(" [").number(p.minimum).text(", ").number(p.maximum);
+  w.character(']');
+  reply_ok(w.data());
+}
+
+void Firmware::send_board_line(const BoardRecord& r) {
+  char text[kMaxLineBytes];
+  TextWriter w(text, sizeof(text));
+  w.text("board=").unsigned_integer(r.number);
+  w.text(" length_m=").fixed(r.length_m, 3);
+  w.text(" cut_time_s=").fixed(r.cut_time_s, 2);
+  w.text(" mean_feed_m_min=").fixed(r.mean_feed_m_min, 2);
+  w.text(" min_feed_m_min=").fixed(r.min_feed_m_min, 2);
+  w.text(" peak_current_a=").fixed(r.peak_current_a, 2);
+  w.text(" mean_current_a=").fixed(r.mean_current_a, 2);
+  w.text(" mean_kj=").fixed(r.mean_kj_a_per_rpm, 5);
+  w.text(" max_kj=").fixed(r.max_kj_a_per_rpm, 5);
+  w.text(" faults=");
+  fault_names(w, r.faults);
+  reply_ok(w.data());
 }
 
 // T time_ms state position_m feed_m_min current_a setpoint_a kj p0 p1 p2 faults_hex

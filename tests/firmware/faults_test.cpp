@@ -342,6 +342,33 @@ INSTANTIATE_TEST_SUITE_P(States, MissedLoadDeadline,
                                          CycleState::return_to_entry),
                          state_name);
 
+TEST_F(Faults, ASkippedLoadWindowIsAMissedDeadline) {
+  run_to(CycleState::cut);
+  // The 40 ms interrupt held off for one period: its next tick finds a window skipped.
+  auto& load = sim_.board().load_loop_timer();
+  load.stop();
+  sim_.run_for_ms(45);
+  load.start(firmware::kLoadPeriod,
+             {[](void* f) { static_cast<firmware::Firmware*>(f)->load_tick(); }, &sim_.firmware()});
+  const int took = ms_until([&] { return latched(Fault::loop_overrun); }, 100);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, 40.0 + budget_ms(Fault::loop_overrun));
+  sim_.run_for_ms(static_cast<int>(budget_ms(Fault::loop_overrun)));
+  EXPECT_FALSE(sim_.board().plant_commands().computer_selected);
+}
+
+TEST_F(Faults, ATachometerRunningAgainstTheDirectionDropsTheDrive) {
+  run_to(CycleState::approach);
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.plant().truth().speed_rpm > 100.0; }, 5.0));
+  // Forward engaged, the tachometer says reverse: a swapped or failing tachometer.
+  sim_.board().tachometer_fake().set_fault([](double rpm) { return -rpm; });
+  const int took = ms_until([&] { return latched(Fault::tachometer); }, 500);
+  ASSERT_GE(took, 0);
+  EXPECT_LE(took, 100.0 + budget_ms(Fault::tachometer));
+  sim_.run_for_ms(10);
+  EXPECT_TRUE(drive_released());
+}
+
 TEST_F(Faults, RemoteControlWithCommandsKeepsGoing) {
   ASSERT_EQ(sim_.command("REMOTE ON"), "OK remote on");
   run_to(CycleState::approach);

@@ -226,4 +226,49 @@ TEST(MillFeatures, ProductionLogHasARecordPerBoardAndSurvivesARestart) {
   EXPECT_EQ(sim.command("LOG"), "OK count=2");
 }
 
+TEST(MillFeatures, TheProductionLogRingKeepsTheNewest32Boards) {
+  saw::test::SimFirmware sim(saw::test::paper_scenario());
+  sim.ready_to_start();
+  EXPECT_EQ(sim.command("START"), "OK");
+  constexpr int kBoards = static_cast<int>(firmware::ProductionLog::kCapacity) + 2;
+  for (int board = 1; board <= kBoards; ++board) {
+    ASSERT_TRUE(sim.run_until([&] { return sim.state() == CycleState::set_next_board; }, 60.0))
+        << "board " << board;
+    if (board < kBoards) {
+      ASSERT_EQ(sim.command("NEXT"), "OK");
+    }
+  }
+  EXPECT_EQ(sim.command("LOG"), "OK count=32");
+  sim.run_for_ms(1000);  // 32 lines of about 150 bytes at the link's baud rate
+  const auto lines = sim.take_lines();
+  ASSERT_EQ(lines.size(), 32U);
+  EXPECT_EQ(lines.front().rfind("OK board=3 ", 0), 0U) << lines.front();  // 1 and 2 dropped
+  EXPECT_EQ(lines.back().rfind("OK board=34 ", 0), 0U) << lines.back();
+}
+
+TEST(MillFeatures, TheMinimumFeedHoldsWhileCutting) {
+  saw::test::SimFirmware sim(saw::test::paper_scenario());
+  sim.ready_to_start();
+  // Above what the 1.8x knot allows (about 19 m/min): the floor, not the PID, decides there.
+  EXPECT_EQ(sim.command("SET min_cut_feed_m_min 24"), "OK min_cut_feed_m_min=24");
+  EXPECT_EQ(sim.command("START"), "OK");
+  // From the first time the feed is up to the floor (the cut starts at the entry feed
+  // and rises at the feed-rise rate), it never goes below it.
+  double lowest_reference = 1e9;
+  bool up_to_floor = false;
+  sim.on_step([&] {
+    const auto reference =
+        static_cast<double>(firmware::m_min_from_rpm(sim.window().speed_reference_rpm, 0.00098F));
+    if (sim.window().state == CycleState::cut) {
+      up_to_floor = up_to_floor || reference >= 24.0;
+      if (up_to_floor) {
+        lowest_reference = std::min(lowest_reference, reference);
+      }
+    }
+  });
+  ASSERT_TRUE(sim.run_until([&] { return sim.state() == CycleState::tail_stop; }, 60.0));
+  EXPECT_GE(lowest_reference, 24.0 - 0.05);
+  EXPECT_LT(lowest_reference, 24.5);  // the floor was reached: the knot wanted less
+}
+
 }  // namespace

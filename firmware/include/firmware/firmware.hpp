@@ -39,6 +39,8 @@ inline constexpr char kVersion[] = "saw-feed 0.4.0";
 control::SelfTunerConfig<float> tuner_config(const Config& config);
 control::PiConfig<float> speed_pi_config(const Config& config);
 
+struct ParameterInfo;
+
 class Firmware {
  public:
   Firmware(const Io& io, const Scaling& scaling, ProductionLog& production_log);
@@ -151,6 +153,9 @@ class Firmware {
   void send_faults();
   void send_params();
   void send_log();
+  void continue_listing();
+  void send_parameter_line(const ParameterInfo& p);
+  void send_board_line(const BoardRecord& r);
   void send_telemetry(const TelemetryRecord& r);
 
   Config bg_config_{};
@@ -166,6 +171,12 @@ class Firmware {
   TickWindow bg_window_{};
   FastStatus bg_status_{};
   std::uint8_t tx_[2048] = {};
+  // The longest line the firmware sends, "OK " included (a production-log record is ~170).
+  static constexpr std::size_t kMaxLineBytes = 240;
+  enum class Listing : std::uint8_t { none, params, log };
+  Listing listing_ = Listing::none;  // a PARAMS or LOG answer still going out
+  std::size_t listing_next_ = 0;     // parameter index, or board number
+  std::size_t listing_end_ = 0;
   std::size_t tx_size_ = 0;
 
   // --- shared, one writer and one reader each ------------------------------------
