@@ -217,13 +217,13 @@ void CarriageCycle::step_cut(const CycleInputs& in, const Config& c, CycleOutput
   if (in.tail && !tail_seen_) {
     tail_seen_ = true;
     tail_position_m_ = in.position_m;
+    stop_at_m_ = tail_position_m_ + c.tail_warning_m + kExitOvertravelM;
   }
   bool stop = false;
   if (tail_seen_) {
     const float v_m_s = control::abs(in.speed_rpm) * c.feed_per_rpm_m_s;
     const float stopping_m =
         v_m_s * v_m_s / (2.0F * c.braking_m_s2) + v_m_s * c.speed_loop_time_constant_s;
-    stop_at_m_ = tail_position_m_ + c.tail_warning_m + kExitOvertravelM;
     stop = in.position_m + stopping_m >= stop_at_m_;
   }
   // The cross-check: the load current at no-load means the blade is out of the wood.

@@ -5,14 +5,9 @@
 
 #include <sstream>
 
-namespace {
+#include "paper_scenario.hpp"
 
-plant_sim::Scenario paper() {
-  const auto load =
-      plant_sim::load_scenario_file(SAW_SOURCE_DIR "/tools/scenarios/paper-fig6.json");
-  EXPECT_TRUE(load.scenario) << load.error;
-  return load.scenario.value_or(plant_sim::Scenario{});
-}
+namespace {
 
 bench::RunResult completed() {
   bench::RunResult r;
@@ -22,7 +17,7 @@ bench::RunResult completed() {
 }
 
 TEST(Verdict, ACompleteCycleWithoutStoppingFaultsPasses) {
-  const auto s = paper();
+  const auto s = saw::test::paper_scenario();
   EXPECT_EQ(bench::verdict(completed(), s), "");
   auto warned = completed();
   warned.faults = {"tail_sensor_disagree"};  // a warning does not stop the cut
@@ -30,7 +25,7 @@ TEST(Verdict, ACompleteCycleWithoutStoppingFaultsPasses) {
 }
 
 TEST(Verdict, AnUnprovokedStopOrAnIncompleteCycleFails) {
-  const auto s = paper();
+  const auto s = saw::test::paper_scenario();
   auto tripped = completed();
   tripped.faults = {"overcurrent"};
   EXPECT_NE(bench::verdict(tripped, s).find("overcurrent"), std::string::npos);
@@ -46,7 +41,7 @@ TEST(Verdict, AnUnprovokedStopOrAnIncompleteCycleFails) {
 }
 
 TEST(Verdict, AProvokedFaultMustHappenAndIsThenAPass) {
-  auto s = paper();
+  auto s = saw::test::paper_scenario();
   s.expected_faults = {"overcurrent"};
   bench::RunResult tripped;  // stopped in the cut: neither complete nor returned
   tripped.faults = {"overcurrent"};
@@ -59,7 +54,7 @@ TEST(Verdict, AProvokedFaultMustHappenAndIsThenAPass) {
 }
 
 TEST(ScenarioJson, ReadsBackAsTheSameScenario) {
-  auto s = paper();
+  auto s = saw::test::paper_scenario();
   s.log.hardness_profile = {{0.0, 1.0}, {2.0, 1.2}};
   s.expected_faults = {"overcurrent"};
   const auto back = plant_sim::parse_scenario(bench::scenario_json(s).dump());
@@ -102,7 +97,7 @@ TEST(TraceCsv, EveryRowHasEveryColumn) {
 }
 
 TEST(PlotScript, MarksTheEntryAndEveryKnot) {
-  auto s = paper();
+  auto s = saw::test::paper_scenario();
   s.log.knots.push_back({2.5, 0.1, 1.5});
   const std::string g =
       bench::plot_script(s, bench::Controller::self_tuning, {8.0, 0.15, 80.0, 17.9}, "out dir");

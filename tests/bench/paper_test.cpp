@@ -10,6 +10,8 @@
 
 #include "bench/run.hpp"
 
+#include "paper_scenario.hpp"
+
 namespace {
 
 using bench::Controller;
@@ -17,9 +19,8 @@ using bench::Controller;
 const std::string kScenarios = SAW_SOURCE_DIR "/tools/scenarios/";
 
 const plant_sim::Scenario& paper() {
-  static const auto load = plant_sim::load_scenario_file(kScenarios + "paper-fig6.json");
-  EXPECT_TRUE(load.scenario) << load.error;
-  return *load.scenario;
+  static const plant_sim::Scenario scenario = saw::test::paper_scenario();
+  return scenario;
 }
 
 const bench::RunResult& run(Controller c) {

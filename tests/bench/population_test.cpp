@@ -7,17 +7,12 @@
 
 #include "plant_sim/scenario.hpp"
 
+#include "paper_scenario.hpp"
+
 namespace {
 
-plant_sim::Scenario paper() {
-  const auto load =
-      plant_sim::load_scenario_file(SAW_SOURCE_DIR "/tools/scenarios/paper-fig6.json");
-  EXPECT_TRUE(load.scenario) << load.error;
-  return load.scenario.value_or(plant_sim::Scenario{});
-}
-
 TEST(RandomLog, IsAPureFunctionOfSeedAndIndex) {
-  const auto saw = paper();
+  const auto saw = saw::test::paper_scenario();
   const auto a = bench::random_log(7, 12, saw);
   const auto b = bench::random_log(7, 12, saw);
   EXPECT_EQ(a.log.length_m, b.log.length_m);
@@ -29,7 +24,7 @@ TEST(RandomLog, IsAPureFunctionOfSeedAndIndex) {
 }
 
 TEST(RandomLog, StaysInTheIssuesRangesAndCoversThem) {
-  const auto saw = paper();
+  const auto saw = saw::test::paper_scenario();
   const bench::PopulationRanges r;
   bool small_first = false;
   bool large_first = false;
@@ -95,7 +90,7 @@ TEST(Distribution, PercentilesInterpolateAndWorstFollowsTheSense) {
 }
 
 TEST(Population, RunsEveryLogThroughEveryControllerTheSameOnAnyThreadCount) {
-  const auto saw = paper();
+  const auto saw = saw::test::paper_scenario();
   const std::vector<bench::Controller> both = {bench::Controller::self_tuning,
                                                bench::Controller::fixed_pid};
   const auto one = bench::run_population(4, 3, both, 1, saw);
@@ -134,7 +129,7 @@ namespace {
 // The issue's comparison on a smaller sample (docs/bench.md has the 1000-log figures):
 // adapting K_j wins on throughput, and on the overcurrent tail by far.
 TEST(Population, SelfTuningBeatsTheFixedPidOnRandomLogs) {
-  const auto saw = paper();
+  const auto saw = saw::test::paper_scenario();
   const auto p = bench::run_population(
       100, 1, {bench::Controller::self_tuning, bench::Controller::fixed_pid}, 2, saw);
   const auto j = bench::population_json(p, 1);

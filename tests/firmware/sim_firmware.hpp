@@ -7,16 +7,10 @@
 #include <string>
 
 #include "bench/simulated_saw.hpp"
+#include "paper_scenario.hpp"
 #include "plant_sim/scenario.hpp"
 
 namespace saw::test {
-
-inline plant_sim::Scenario paper_scenario() {
-  const auto load = plant_sim::load_scenario_file(std::string(SAW_SOURCE_DIR) +
-                                                  "/tools/scenarios/paper-fig6.json");
-  EXPECT_TRUE(load.scenario) << load.error;
-  return *load.scenario;
-}
 
 class SimFirmware : public bench::SimulatedSaw {
  public:
