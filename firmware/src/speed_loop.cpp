@@ -150,19 +150,24 @@ void Firmware::fast_checks(const FastInputs& in) {
     overruns_ += load_stale_ticks_ == 2U * kTicksPerWindow + 1U ? 1U : 0U;  // once per stall
   }
 
-  // The causes the 5 ms loop watches itself, for the operator reset.
+  // The causes the 5 ms loop watches itself, for the operator reset. A sensor at a rail
+  // is seen at rest as well, so a reset cannot clear a sensor that is still open or
+  // shorted.
   const std::uint32_t fast_mask = bit(Fault::emergency_stop) | bit(Fault::drive_not_ready) |
-                                  bit(Fault::travel_limit) | bit(Fault::overcurrent);
+                                  bit(Fault::travel_limit) | bit(Fault::overcurrent) |
+                                  bit(Fault::saw_current_sensor) | bit(Fault::tachometer);
   std::uint32_t present = 0;
+  present |= (saw_rail || !in.adc_ok) ? bit(Fault::saw_current_sensor) : 0U;
+  present |= tach_rail ? bit(Fault::tachometer) : 0U;
   present |= in.emergency_stop ? bit(Fault::emergency_stop) : 0U;
   present |= !in.drive_ready ? bit(Fault::drive_not_ready) : 0U;
   present |= (in.forward_limit || in.reverse_limit) ? bit(Fault::travel_limit) : 0U;
   present |= load_a > c.current_setpoint_a + c.overcurrent_margin_a ? bit(Fault::overcurrent) : 0U;
   faults_.set_causes(fast_mask, present);
-  // Sensor, overrun and slow faults: the cause is taken as gone once latched and
-  // reported; a reset then tests the sensor again over the next ticks.
-  const std::uint32_t transient_mask = bit(Fault::saw_current_sensor) | bit(Fault::tachometer) |
-                                       bit(Fault::loop_overrun) | bit(Fault::log_face_missing) |
+  // Overrun and slow faults, and the sensor faults only motion shows (frozen, lost,
+  // implausible): the cause is taken as gone once latched and reported; a reset then
+  // tests again over the next ticks.
+  const std::uint32_t transient_mask = bit(Fault::loop_overrun) | bit(Fault::log_face_missing) |
                                        bit(Fault::tail_sensor_disagree) |
                                        bit(Fault::parameters_defaulted);
   faults_.set_causes(transient_mask, 0U);

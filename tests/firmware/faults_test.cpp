@@ -180,6 +180,12 @@ TEST_P(SawSensorOpenWhileCutting, HandsOverToTheBackup) {
   EXPECT_TRUE(latched(Fault::saw_current_sensor));
   sim_.run_for_ms(50);
   EXPECT_EQ(sim_.state(), CycleState::backup);
+  // An open sensor reads open at rest too: a reset cannot clear it until it is mended.
+  EXPECT_EQ(sim_.command("RESET"), "ERR 11 faults remain: saw_current_sensor");
+  sim_.board().saw_current_fake().clear_fault();
+  sim_.run_for_ms(20);
+  EXPECT_EQ(sim_.command("RESET"), "OK");
+  EXPECT_FALSE(latched(Fault::saw_current_sensor));
 }
 
 INSTANTIATE_TEST_SUITE_P(States, SawSensorOpenWhileCutting,
@@ -232,6 +238,11 @@ TEST_P(TachometerWhileMoving, ShortedAtTheRailIsCaughtInThreePeriods) {
   EXPECT_LE(took, 3 * kPeriodMs + budget_ms(Fault::tachometer));
   sim_.run_for_ms(10);
   EXPECT_TRUE(drive_released());
+  EXPECT_NE(sim_.command("RESET").find("tachometer"), std::string::npos);  // still shorted
+  sim_.board().tachometer_fake().clear_fault();
+  sim_.run_for_ms(20);
+  EXPECT_EQ(sim_.command("RESET").find("tachometer"), std::string::npos);
+  EXPECT_FALSE(latched(Fault::tachometer));
 }
 
 INSTANTIATE_TEST_SUITE_P(States, TachometerWhileMoving,
