@@ -25,6 +25,12 @@ if(SAW_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(CMAKE_CROSSCOMPILING)
+  include(SawTargetSize)
+  # Target tests: images run under QEMU (CMAKE_CROSSCOMPILING_EMULATOR, the toolchain).
+  enable_testing()
+endif()
+
 add_subdirectory(hal)
 add_subdirectory(control)
 add_subdirectory(identification)
@@ -45,6 +51,5 @@ if(SAW_BUILD_TESTS)
 endif()
 
 if(CMAKE_CROSSCOMPILING)
-  include(SawTargetSize)
   saw_print_size(control identification firmware)
 endif()

@@ -1,4 +1,13 @@
-# Boards. The simulated one is built for the host; the MCU boards come with their issue.
+# Boards. The simulated one exists only on the host. Each MCU board builds its drivers
+# and images in the cross preset, and on the host only the logic its host tests check
+# (clock arithmetic, frame codecs, the flash store's sector logic).
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(sim)
+else()
+  include(SawImage)
+  add_subdirectory(cortex_m)
+endif()
+add_subdirectory(mps2-an386)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stm32f407/CMakeLists.txt)  # TEMP until the port lands
+  add_subdirectory(stm32f407)
 endif()

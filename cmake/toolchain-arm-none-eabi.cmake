@@ -18,3 +18,9 @@ set(CMAKE_C_FLAGS_INIT "${SAW_CPU_FLAGS} -ffunction-sections -fdata-sections")
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
+
+# Target tests run on the emulated board: ctest prefixes each test's command with this,
+# and the image's semihosting exit code is the verdict. Under `timeout`, always: a hung
+# image must fail, not stall the run. -icount makes virtual time deterministic.
+set(CMAKE_CROSSCOMPILING_EMULATOR
+    timeout;--kill-after=5;120;qemu-system-arm;-M;mps2-an386;-cpu;cortex-m4;-display;none;-monitor;none;-serial;null;-icount;shift=5;-semihosting-config;enable=on,target=native;-kernel)

@@ -1,0 +1,37 @@
+# The emulated board (QEMU mps2-an386). On the host: the PIL frame codec, which the
+# bench shares. Cross-compiled: the drivers, the timer-driven and the PIL images, and
+# the timer-driven image's self-checks as target tests.
+add_library(board_mps2_link STATIC src/pil_frame.cpp)
+target_include_directories(board_mps2_link PUBLIC include)
+target_link_libraries(board_mps2_link PUBLIC hal firmware)
+saw_firmware_library(board_mps2_link)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  return()
+endif()
+
+add_library(board_mps2 STATIC src/cmsdk.cpp src/lockstep.cpp src/ram_flash.cpp
+                              src/reset_cause.cpp)
+target_include_directories(board_mps2 PUBLIC include)
+target_link_libraries(board_mps2 PUBLIC board_mps2_link cortex_m_runtime hal firmware)
+saw_firmware_library(board_mps2)
+
+set(script ${CMAKE_CURRENT_SOURCE_DIR}/mps2-an386.ld)
+saw_add_image(saw-mps2 LINKER_SCRIPT ${script}
+  SOURCES src/main.cpp src/vectors.cpp LIBS board_mps2 firmware)
+saw_add_image(saw-mps2-pil LINKER_SCRIPT ${script}
+  SOURCES src/pil_main.cpp src/vectors.cpp LIBS board_mps2 firmware)
+
+# The self-checks: the same main.cpp with its probes compiled in (src/mps2_checks.hpp).
+foreach(check IN ITEMS periods:1 hang-speed:2 hang-load:3)
+  string(REPLACE ":" ";" parts ${check})
+  list(GET parts 0 check_name)
+  list(GET parts 1 check_number)
+  set(image saw-mps2-check-${check_name})
+  saw_add_image(${image} LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2-an386-test.ld HEAP
+    SOURCES src/main.cpp src/vectors.cpp src/mps2_checks.cpp LIBS board_mps2 firmware)
+  target_compile_definitions(${image} PRIVATE SAW_MPS2_CHECK=${check_number})
+  target_include_directories(${image} PRIVATE src)
+  add_test(NAME mps2.${check_name} COMMAND ${image})
+endforeach()
+target_include_directories(saw-mps2 PRIVATE src)

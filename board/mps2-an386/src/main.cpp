@@ -1,0 +1,89 @@
+// The timer-driven image: the firmware on the emulated board as on a real one. TIMER0
+// runs the 5 ms loop, TIMER1 the 40 ms loop at a lower priority, the CMSDK watchdog
+// guards both, and the operator link is UART0. The board has no plant I/O, so the pins
+// keep their reset levels (the emergency-stop contact reads open).
+//
+// Built three more times as target tests (SAW_MPS2_CHECK, see CMakeLists.txt): the loop
+// periods against the free-running timer, and a hang in either loop caught by the
+// watchdog. The check code only probes; the firmware and its wiring are the same.
+#include "board/cortex_m/core.hpp"
+#include "board/cortex_m/startup.hpp"
+#include "board/mps2/board.hpp"
+#include "board/mps2/cmsdk.hpp"
+#include "board/mps2/pins.hpp"
+#include "board/mps2/ram_flash.hpp"
+#include "board/mps2/reset_cause.hpp"
+#include "board/mps2/vectors.hpp"
+#include "firmware/firmware.hpp"
+#include "mps2_checks.hpp"
+
+namespace {
+
+using namespace board::mps2;  // NOLINT(google-build-using-namespace): the composition root
+
+// NOLINTBEGIN(cppcoreguidelines-avoid-non-const-global-variables): the board's parts
+// live for the program and the vector table reaches them.
+PinImage pins;
+[[gnu::section(".noinit")]] RamFlashCells flash_cells;
+CmsdkUart operator_uart(kUart0Base);
+CmsdkTimer speed_timer(kTimer0Base, kTimer0Irq, kSpeedLoopPriority);
+CmsdkTimer load_timer(kTimer1Base, kTimer1Irq, kLoadLoopPriority);
+FreeRunningClock clock;
+// NOLINTEND(cppcoreguidelines-avoid-non-const-global-variables)
+
+}  // namespace
+
+extern "C" void mps2_timer0() { speed_timer.fire(); }
+extern "C" void mps2_timer1() { load_timer.fire(); }
+extern "C" void mps2_uart0_rx() { operator_uart.service_receive(); }
+extern "C" void mps2_nmi() {
+  // The watchdog's first expiry: the loops are stuck. Drop the outputs, note why, and
+  // reset now (the hardware's second expiry is the backstop).
+  pins.output_levels = 0;
+  pins.analog_out = 0;
+  record_reset_cause(pil::ResetCause::watchdog);
+  board::mps2::checks::on_watchdog_interrupt(clock);
+  board::cortex_m::system_reset();
+}
+extern "C" void saw_after_main(int result) { board::mps2::checks::after_main(result); }
+
+extern "C" int saw_main() {
+  const pil::ResetCause cause = take_reset_cause();
+  board::cortex_m::systick_start_free_running();
+  clock.start();
+  operator_uart.start(kOperatorLinkBaud, kUart0RxIrq, true);
+  operator_uart.write_blocking("BOOT saw-mps2 reset=");
+  operator_uart.write_blocking(name(cause));
+  operator_uart.write_blocking("\n");
+
+  static ImageAnalogInput saw_current(pins, 0);
+  static ImageAnalogInput tachometer(pins, 1);
+  static ImageAnalogInput armature_current(pins, 2);
+  static ImageAnalogOutput drive_reference(pins);
+  static ImageDigitalOutput outputs[4] = {{pins, 0}, {pins, 1}, {pins, 2}, {pins, 3}};
+  static ImageDigitalInput inputs[8] = {{pins, 0}, {pins, 1}, {pins, 2}, {pins, 3},
+                                        {pins, 4}, {pins, 5}, {pins, 6}, {pins, 7}};
+  static CmsdkWatchdog watchdog;
+  static RamFlashStore store(flash_cells);
+  static firmware::ProductionLog production_log;
+  static const firmware::Io io{saw_current, tachometer,  armature_current, drive_reference,
+                               outputs[0],  outputs[1],  outputs[2],       outputs[3],
+                               inputs[0],   inputs[1],   inputs[2],        inputs[3],
+                               inputs[4],   inputs[5],   inputs[6],        inputs[7],
+                               clock,       speed_timer, load_timer,       operator_uart,
+                               watchdog,    store};
+  static const firmware::Scaling scaling{kSawCurrentScaling, kTachometerScaling,
+                                         kArmatureCurrentScaling, kDriveReferenceScaling};
+  static firmware::Firmware fw(io, scaling, production_log);
+
+  board::mps2::checks::at_boot(cause, pins);
+  board::mps2::checks::install(speed_timer, load_timer, clock);
+  if (fw.start() != hal::Status::ok) {
+    return 1;
+  }
+  for (;;) {
+    // Spin, not WFI: under QEMU's -icount with sleep=off, WFI loses periodic interrupts.
+    fw.background();
+    board::mps2::checks::in_main_loop(fw.status());
+  }
+}

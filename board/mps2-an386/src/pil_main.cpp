@@ -1,0 +1,165 @@
+// The processor-in-the-loop image: the firmware on the emulated board, its I/O served
+// by the bench over UART1 in lockstep frames (pil_frame.hpp). Each tick frame is one
+// 5 ms tick: the frame loop loads the sensor values into the pins, pends the 5 ms
+// interrupt and, every eighth tick, the 40 ms one, runs the main loop's background
+// work, and answers with the outputs. The firmware itself is the timer-driven build's.
+#include "board/cortex_m/core.hpp"
+#include "board/cortex_m/startup.hpp"
+#include "board/mps2/board.hpp"
+#include "board/mps2/cmsdk.hpp"
+#include "board/mps2/lockstep.hpp"
+#include "board/mps2/pil_frame.hpp"
+#include "board/mps2/pins.hpp"
+#include "board/mps2/ram_flash.hpp"
+#include "board/mps2/reset_cause.hpp"
+#include "board/mps2/vectors.hpp"
+#include "firmware/firmware.hpp"
+
+namespace {
+
+using namespace board::mps2;  // NOLINT(google-build-using-namespace): the composition root
+
+// Background passes per tick: the host bench runs one per simulated millisecond.
+constexpr int kBackgroundPassesPerTick = 5;
+// A backstop for a hang that stops the frame loop itself (bench time stands still then).
+constexpr hal::Duration kBackstopTimeout = hal::Duration::seconds(2);
+
+// NOLINTBEGIN(cppcoreguidelines-avoid-non-const-global-variables): the board's parts
+// live for the program and the vector table reaches them.
+PinImage pins;
+[[gnu::section(".noinit")]] RamFlashCells flash_cells;
+CmsdkUart bench_link(kUart1Base);
+LockstepTimer speed_timer(kTimer0Irq, kSpeedLoopPriority);
+LockstepTimer load_timer(kTimer1Irq, kLoadLoopPriority);
+LockstepClock bench_clock;
+// NOLINTEND(cppcoreguidelines-avoid-non-const-global-variables)
+
+void send(const pil::Frame& frame) {
+  std::uint8_t bytes[pil::kMaxFrameBytes];
+  const std::size_t n = pil::encode(frame, bytes);
+  std::size_t sent = 0;
+  while (sent < n) {
+    sent += bench_link.write(bytes + sent, n - sent);
+  }
+}
+
+void safe_outputs() {
+  pins.output_levels = 0;  // every opto output de-energised: drive off, backup selected
+  pins.analog_out = 0;
+}
+
+}  // namespace
+
+extern "C" void mps2_timer0() { speed_timer.fire(); }
+extern "C" void mps2_timer1() { load_timer.fire(); }
+extern "C" void mps2_nmi() {
+  // The backstop expired: the frame loop itself is stuck.
+  safe_outputs();
+  record_reset_cause(pil::ResetCause::watchdog);
+  board::cortex_m::system_reset();
+}
+extern "C" void saw_after_main(int /*result*/) { board::cortex_m::system_reset(); }
+
+extern "C" int saw_main() {
+  const pil::ResetCause cause = take_reset_cause();
+  const std::uint32_t exception = board::cortex_m::last_unexpected_exception();
+  board::cortex_m::systick_start_free_running();
+  bench_link.start(kBenchLinkBaud, kUart1RxIrq, false);
+
+  static ImageAnalogInput saw_current(pins, 0);
+  static ImageAnalogInput tachometer(pins, 1);
+  static ImageAnalogInput armature_current(pins, 2);
+  static ImageAnalogOutput drive_reference(pins);
+  static ImageDigitalOutput outputs[4] = {{pins, 0}, {pins, 1}, {pins, 2}, {pins, 3}};
+  static ImageDigitalInput inputs[8] = {{pins, 0}, {pins, 1}, {pins, 2}, {pins, 3},
+                                        {pins, 4}, {pins, 5}, {pins, 6}, {pins, 7}};
+  static FrameSerial operator_link;
+  static LockstepWatchdog watchdog(bench_clock);
+  static RamFlashStore store(flash_cells);
+  static firmware::ProductionLog production_log;
+  static const firmware::Io io{saw_current, tachometer,  armature_current, drive_reference,
+                               outputs[0],  outputs[1],  outputs[2],       outputs[3],
+                               inputs[0],   inputs[1],   inputs[2],        inputs[3],
+                               inputs[4],   inputs[5],   inputs[6],        inputs[7],
+                               bench_clock, speed_timer, load_timer,       operator_link,
+                               watchdog,    store};
+  static const firmware::Scaling scaling{kSawCurrentScaling, kTachometerScaling,
+                                         kArmatureCurrentScaling, kDriveReferenceScaling};
+  static firmware::Firmware fw(io, scaling, production_log);
+  fw.start();
+
+  CmsdkWatchdog backstop;
+  backstop.start(kBackstopTimeout);
+  send(pil::make_frame(pil::Type::hello, 0, pil::HelloPayload{static_cast<std::uint8_t>(cause),
+                                                              exception}));
+
+  pil::Decoder decoder;
+  std::uint32_t expected = 1;
+  pil::LinkError failed = pil::LinkError::none;
+  for (;;) {
+    backstop.service();
+    bench_link.service_receive();
+    std::uint8_t byte = 0;
+    if (bench_link.read(&byte, 1) == 0U) {
+      continue;
+    }
+    const pil::Decoder::Event event = decoder.push(byte);
+    if (event == pil::Decoder::Event::none) {
+      continue;
+    }
+    pil::TickPayload in;
+    if (failed == pil::LinkError::none) {
+      if (event == pil::Decoder::Event::error) {
+        failed = decoder.error();
+      } else if (decoder.frame().type != pil::Type::tick) {
+        failed = pil::LinkError::bad_type;
+      } else if (decoder.frame().sequence != expected) {
+        failed = pil::LinkError::bad_sequence;
+      } else if (!pil::parse(decoder.frame(), in)) {
+        failed = pil::LinkError::bad_payload;
+      }
+    }
+    if (failed != pil::LinkError::none) {
+      // A broken link is lost I/O: the drive is released to the backup for good, and
+      // every frame from now on is answered with the first error.
+      speed_timer.stop();
+      load_timer.stop();
+      safe_outputs();
+      send(pil::make_frame(pil::Type::nak, expected, pil::NakPayload{failed, expected}));
+      continue;
+    }
+
+    pins.analog_in[0] = in.saw_current_counts;
+    pins.analog_in[1] = in.tachometer_counts;
+    pins.analog_in[2] = in.armature_current_counts;
+    pins.input_levels = in.input_levels;
+    operator_link.receive(in.link, in.link_length);
+    bench_clock.set(hal::Instant::from_boot(board::mps2::kSpeedLoopPeriod *
+                                            static_cast<std::int64_t>(expected)));
+    speed_timer.trigger();
+    const bool load_tick = expected % static_cast<std::uint32_t>(kTicksPerLoadTick) == 0U;
+    if (load_tick) {
+      load_timer.trigger();
+    }
+    if (watchdog.expired()) {
+      record_reset_cause(pil::ResetCause::watchdog);
+      board::cortex_m::system_reset();
+    }
+    for (int i = 0; i < kBackgroundPassesPerTick; ++i) {
+      fw.background();
+    }
+
+    pil::OutputsPayload out;
+    out.drive_reference_counts = pins.analog_out;
+    out.output_levels = pins.output_levels;
+    out.state = static_cast<std::uint8_t>(fw.status().state);
+    out.faults = fw.status().faults;
+    out.speed_tick_cost = speed_timer.last_cost();
+    out.load_tick_cost = load_tick ? load_timer.last_cost() : 0U;
+    out.flags = load_tick ? pil::kLoadTickRan : 0U;
+    out.link_length =
+        static_cast<std::uint8_t>(operator_link.take(out.link, pil::kLinkBytesPerTick));
+    send(pil::make_frame(pil::Type::outputs, expected, out));
+    ++expected;
+  }
+}
