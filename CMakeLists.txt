@@ -51,5 +51,6 @@ if(SAW_BUILD_TESTS)
 endif()
 
 if(CMAKE_CROSSCOMPILING)
+  add_subdirectory(tests/target)
   saw_print_size(control identification firmware)
 endif()

@@ -16,15 +16,17 @@ function(saw_add_image name)
   set(guard "${PROJECT_SOURCE_DIR}/board/cortex_m/heap_guard.ld")
   set(sections_dir "${PROJECT_SOURCE_DIR}/board/cortex_m")
   target_link_options(${name} PRIVATE
-    -nostartfiles --specs=nano.specs -Wl,--gc-sections
+    -nostartfiles -Wl,--gc-sections
     -L${sections_dir}
     -T${ARG_LINKER_SCRIPT}
     -Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map
     -Wl,--print-memory-usage)
   if(ARG_HEAP)
+    # Test images: the full C library (printf with long long and floating point) on
+    # semihosting.
     target_link_options(${name} PRIVATE --specs=rdimon.specs)
   else()
-    target_link_options(${name} PRIVATE -T${guard})
+    target_link_options(${name} PRIVATE --specs=nano.specs -T${guard})
   endif()
   set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS ${ARG_LINKER_SCRIPT}
                                                            ${sections_dir}/sections.ld)

@@ -22,5 +22,6 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 # Target tests run on the emulated board: ctest prefixes each test's command with this,
 # and the image's semihosting exit code is the verdict. Under `timeout`, always: a hung
 # image must fail, not stall the run. -icount makes virtual time deterministic.
+set(SAW_TARGET_ICOUNT_SHIFT 5)  # 32 ns of virtual time per instruction
 set(CMAKE_CROSSCOMPILING_EMULATOR
-    timeout;--kill-after=5;120;qemu-system-arm;-M;mps2-an386;-cpu;cortex-m4;-display;none;-monitor;none;-serial;null;-icount;shift=5;-semihosting-config;enable=on,target=native;-kernel)
+    timeout;--kill-after=5;300;qemu-system-arm;-M;mps2-an386;-cpu;cortex-m4;-display;none;-monitor;none;-serial;null;-icount;shift=${SAW_TARGET_ICOUNT_SHIFT};-semihosting-config;enable=on,target=native;-kernel)

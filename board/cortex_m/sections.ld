@@ -16,7 +16,12 @@ SECTIONS
     __init_array_end = .;
   } > FLASH
 
-  .ARM.exidx : { *(.ARM.exidx* .gnu.linkonce.armexidx.*) } > FLASH
+  .ARM.exidx :
+  {
+    __exidx_start = .;
+    *(.ARM.exidx* .gnu.linkonce.armexidx.*)
+    __exidx_end = .;
+  } > FLASH
 
   .data : ALIGN(4)
   {

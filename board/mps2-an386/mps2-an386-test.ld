@@ -8,3 +8,6 @@ MEMORY
 __stack_size = 64K;
 __heap_size = 2M;
 INCLUDE sections.ld
+/* Static destructors register against this handle, which crtbegin.o would define; the
+   images start without the C runtime's start files. */
+PROVIDE_HIDDEN(__dso_handle = 0);

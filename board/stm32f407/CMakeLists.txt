@@ -1,0 +1,38 @@
+# The production board, STM32F407 at 168 MHz. On the host: only the chip-independent
+# logic (clock, baud, timer and watchdog arithmetic, the flash store's sector mapping,
+# ADC timing) for tests/board_stm32f407. Cross-compiled: the register-level drivers and
+# the image saw-stm32f407 (.elf, .bin, .map, and split .bin files for st-flash).
+add_library(stm32f407_logic STATIC src/board_checks.cpp)
+target_include_directories(stm32f407_logic PUBLIC include)
+target_link_libraries(stm32f407_logic PUBLIC hal)
+saw_firmware_library(stm32f407_logic)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  return()
+endif()
+
+add_library(stm32f407 STATIC
+  src/analog.cpp
+  src/clock_tree.cpp
+  src/flash_store.cpp
+  src/gpio.cpp
+  src/timers.cpp
+  src/usart.cpp
+  src/watchdog.cpp)
+target_link_libraries(stm32f407 PUBLIC stm32f407_logic cortex_m_runtime hal)
+saw_firmware_library(stm32f407)
+
+# The budgets (64 KiB flash, 16 KiB RAM) are ASSERTs in the linker script: a bigger
+# image does not link.
+set(script ${CMAKE_CURRENT_SOURCE_DIR}/stm32f407.ld)
+saw_add_image(saw-stm32f407 LINKER_SCRIPT ${script}
+  SOURCES src/main.cpp src/vectors.cpp LIBS firmware stm32f407)
+
+# saw-stm32f407.bin spans sectors 1 and 2 as zeros (the gap between the regions), so
+# writing it overwrites the parameters. These two leave them alone (docs/targets.md).
+add_custom_command(TARGET saw-stm32f407 POST_BUILD
+  COMMAND ${SAW_OBJCOPY} -O binary -j .boot $<TARGET_FILE:saw-stm32f407>
+          $<TARGET_FILE_DIR:saw-stm32f407>/saw-stm32f407-boot.bin
+  COMMAND ${SAW_OBJCOPY} -O binary -R .boot $<TARGET_FILE:saw-stm32f407>
+          $<TARGET_FILE_DIR:saw-stm32f407>/saw-stm32f407-code.bin
+  VERBATIM)

@@ -1,0 +1,205 @@
+// The production controller board, STM32F407 (LQFP100) at 168 MHz: the one source of
+// truth for its clock tree, pins and polarities, analog scaling, loop timing, priorities
+// and flash layout. The drivers, the composition root, the linker-script checks and the
+// host tests all read these constants. Polarities and scaling match board/sim/board.hpp,
+// which the bench wires the virtual sawmill to.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "board/stm32f407/clock_math.hpp"
+#include "board/stm32f407/flash_layout.hpp"
+#include "hal/analog.hpp"
+#include "hal/digital.hpp"
+#include "hal/time.hpp"
+
+namespace board::stm32f407 {
+
+// --- Clock tree ---------------------------------------------------------------------
+inline constexpr std::uint32_t kHseHz = 8000000U;   // crystal
+inline constexpr std::uint32_t kHsiHz = 16000000U;  // internal RC, the reset clock
+inline constexpr PllConfig kPll{8U, 336U, 2U, 7U};  // 1 MHz VCO input, 336 MHz VCO
+inline constexpr PllClocks kPllClocks = pll_clocks(kHseHz, kPll);
+inline constexpr std::uint32_t kSysclkHz = kPllClocks.sysclk_hz;
+inline constexpr std::uint32_t kAhbDivider = 1U;
+inline constexpr std::uint32_t kApb1Divider = 4U;  // APB1 at most 42 MHz
+inline constexpr std::uint32_t kApb2Divider = 2U;  // APB2 at most 84 MHz
+inline constexpr std::uint32_t kAhbHz = kSysclkHz / kAhbDivider;
+inline constexpr std::uint32_t kApb1Hz = kAhbHz / kApb1Divider;
+inline constexpr std::uint32_t kApb2Hz = kAhbHz / kApb2Divider;
+inline constexpr std::uint32_t kApb1TimerHz = timer_clock_hz(kApb1Hz, kApb1Divider);
+inline constexpr std::uint32_t kFlashWaitStates = flash_wait_states(kAhbHz);  // at 3.3 V
+static_assert(pll_valid(kHseHz, kPll), "PLL within RM0090's limits");
+static_assert(kSysclkHz == 168000000U && kPllClocks.usb_hz == 48000000U);
+static_assert(kApb1Hz == 42000000U && kApb2Hz == 84000000U && kApb1TimerHz == 84000000U);
+static_assert(kFlashWaitStates == 5U, "5 WS at 168 MHz, 2.7-3.6 V");
+// How long each ready flag may take (HSE start-up is crystal-dependent, ~2 ms typical),
+// waited for in polls of the 16 MHz HSI the chip runs on until the switch.
+inline constexpr std::uint32_t kHseStartupBudgetUs = 100000U;
+inline constexpr std::uint32_t kPllLockBudgetUs = 10000U;
+inline constexpr std::uint32_t kClockSwitchBudgetUs = 1000U;
+
+// --- Loops and priorities -------------------------------------------------------------
+inline constexpr hal::Duration kSpeedLoopPeriod = hal::Duration::milliseconds(5);
+inline constexpr hal::Duration kLoadLoopPeriod = hal::Duration::milliseconds(40);
+inline constexpr std::uint32_t kLoadLoopDivider = 8U;
+static_assert(kLoadLoopPeriod == kLoadLoopDivider * kSpeedLoopPeriod,
+              "the 40 ms loop is every 8th 5 ms tick");
+// TIM2 ticks at 1 MHz, so every loop quantity is in whole microseconds.
+inline constexpr std::uint32_t kLoopTimerTickHz = 1000000U;
+// The ADC converts this long before each 5 ms tick, so the tick reads a fresh sample.
+inline constexpr std::uint32_t kAdcLeadUs = 50U;
+// NVIC priorities, upper nibble (4 bits implemented); lower preempts. The clock's wrap
+// and the link's one-byte receive register cannot wait for a loop; the 5 ms loop
+// preempts the 40 ms one, which is a software-pended interrupt (TIM7's vector).
+inline constexpr std::uint8_t kClockWrapPriority = 0x00U;
+inline constexpr std::uint8_t kLinkPriority = 0x10U;
+inline constexpr std::uint8_t kSpeedLoopPriority = 0x20U;
+inline constexpr std::uint8_t kLoadLoopPriority = 0x30U;
+inline constexpr unsigned kIrqCount = 82U;   // RM0090 table 61, FPU = 81 is the last
+inline constexpr unsigned kTim2Irq = 28U;    // speed loop
+inline constexpr unsigned kUsart2Irq = 38U;  // operator link
+inline constexpr unsigned kTim5Irq = 50U;    // free-running clock wrap
+inline constexpr unsigned kTim7Irq = 55U;    // load loop, pended by software; TIM7 stays off
+
+// --- Pins -----------------------------------------------------------------------------
+enum class Port : std::uint8_t { a, b, c, d, e };
+struct Pin {
+  Port port;
+  std::uint8_t number;  // 0..15
+  hal::Polarity polarity;
+};
+
+// Opto-isolated outputs on port D. The pins are floating inputs until the firmware
+// configures them; the opto drivers' pull-downs keep them off meanwhile. Drive and select
+// are energised to act, so a reset leaves the drive off with the analog backup selected;
+// the alarm lamp is lit when de-energised, so a dead controller shows an alarm.
+inline constexpr Pin kDriveForwardPin{Port::d, 8U, hal::Polarity::active_high};
+inline constexpr Pin kDriveReversePin{Port::d, 9U, hal::Polarity::active_high};
+inline constexpr Pin kComputerSelectPin{Port::d, 10U, hal::Polarity::active_high};
+inline constexpr Pin kAlarmPin{Port::d, 11U, hal::Polarity::active_low};
+
+// Opto-isolated inputs on port E, with the pull-down on: a lit opto reads high, a dead
+// opto stage or broken wire reads low. Safety contacts are normally closed and read
+// active-low, so a broken wire reads as tripped.
+inline constexpr Pin kEmergencyStopPin{Port::e, 0U, hal::Polarity::active_low};
+inline constexpr Pin kDriveReadyPin{Port::e, 1U, hal::Polarity::active_high};
+inline constexpr Pin kAtLoadingPin{Port::e, 2U, hal::Polarity::active_high};
+inline constexpr Pin kAtEntryPin{Port::e, 3U, hal::Polarity::active_high};
+inline constexpr Pin kLogFacePin{Port::e, 4U, hal::Polarity::active_high};
+inline constexpr Pin kTailPin{Port::e, 5U, hal::Polarity::active_high};
+inline constexpr Pin kForwardLimitPin{Port::e, 6U, hal::Polarity::active_low};
+inline constexpr Pin kReverseLimitPin{Port::e, 7U, hal::Polarity::active_low};
+
+// --- Analog ---------------------------------------------------------------------------
+inline constexpr hal::Counts kConverterMaxCounts = 4095;
+inline constexpr float kBipolarZeroCounts = 2048.0F;
+constexpr hal::AnalogScaling unipolar(float full_scale) {
+  return {0.0F, full_scale / static_cast<float>(kConverterMaxCounts), kConverterMaxCounts};
+}
+// Zero at count 2048; +full scale is one count beyond the top.
+constexpr hal::AnalogScaling bipolar(float full_scale) {
+  const float per_count = full_scale / kBipolarZeroCounts;
+  return {-kBipolarZeroCounts * per_count, per_count, kConverterMaxCounts};
+}
+
+struct AnalogPin {
+  Pin pin;               // polarity unused
+  std::uint8_t channel;  // ADC1 channel (ADC123_INx), or DAC channel
+  hal::AnalogScaling scaling;
+};
+// ADC1 injected group, converted in this order into JDR1..JDR3. The 0..3.3 V inputs come
+// through the signal-conditioning stage, whose 10 kOhm anti-alias resistor is the source.
+inline constexpr AnalogPin kSawCurrentInput{
+    {Port::c, 0U, hal::Polarity::active_high}, 10U, unipolar(80.0F)};  // 0..80 A, 19.5 mA per count
+inline constexpr AnalogPin kTachometerInput{
+    {Port::c, 1U, hal::Polarity::active_high}, 11U, bipolar(2000.0F)};  // +-2000 rpm
+inline constexpr AnalogPin kArmatureCurrentInput{
+    {Port::c, 2U, hal::Polarity::active_high}, 12U, bipolar(100.0F)};  // +-100 A
+// DAC channel 1 on PA4 (fixed by the chip): the current reference, +-100 A. At reset the
+// DAC is off; the select relay, de-energised, keeps the reference off the drive.
+inline constexpr AnalogPin kDriveReferenceOutput{
+    {Port::a, 4U, hal::Polarity::active_high}, 1U, bipolar(100.0F)};
+inline constexpr std::uint32_t kAnalogSourceOhm = 10000U;
+inline constexpr std::uint32_t kAdcDivider = adc_prescaler(kApb2Hz);
+inline constexpr std::uint32_t kAdcHz = kApb2Hz / kAdcDivider;
+inline constexpr hal::Result<std::uint32_t> kAdcSample = adc_sample_code(kAdcHz, kAnalogSourceOhm);
+static_assert(kAdcDivider == 4U && kAdcHz == 21000000U, "ADCCLK 21 MHz, under 36 MHz");
+static_assert(kAdcSample.ok(), "a sample time long enough for the source");
+static_assert(adc_sequence_ns(kAdcHz, kAdcSample.value, 3U) < kAdcLeadUs * 1000U,
+              "the three conversions finish before the tick reads them");
+
+// --- Operator link: USART2, TX PA2, RX PA3, alternate function 7 --------------------
+inline constexpr Pin kLinkTxPin{Port::a, 2U, hal::Polarity::active_high};
+inline constexpr Pin kLinkRxPin{Port::a, 3U, hal::Polarity::active_high};
+inline constexpr std::uint32_t kLinkAlternateFunction = 7U;
+inline constexpr std::uint32_t kOperatorLinkBaud = 115200U;  // telemetry needs ~18 kbit/s
+inline constexpr hal::Result<BaudSetting> kLinkBaud = usart_baud(kApb1Hz, kOperatorLinkBaud);
+static_assert(kLinkBaud.ok() && kLinkBaud.value.error_ppm < 10000 &&
+              kLinkBaud.value.error_ppm > -10000);
+inline constexpr std::size_t kLinkRxRingBytes = 256;  // 22 ms of bytes at full rate
+inline constexpr std::size_t kLinkTxRingBytes = 512;  // a few lines; the firmware keeps the rest
+
+// Every pin the board uses, to check that none is used twice.
+inline constexpr Pin kUsedPins[] = {
+    kDriveForwardPin,
+    kDriveReversePin,
+    kComputerSelectPin,
+    kAlarmPin,
+    kEmergencyStopPin,
+    kDriveReadyPin,
+    kAtLoadingPin,
+    kAtEntryPin,
+    kLogFacePin,
+    kTailPin,
+    kForwardLimitPin,
+    kReverseLimitPin,
+    kSawCurrentInput.pin,
+    kTachometerInput.pin,
+    kArmatureCurrentInput.pin,
+    kDriveReferenceOutput.pin,
+    kLinkTxPin,
+    kLinkRxPin,
+    {Port::a, 13U, hal::Polarity::active_high},  // SWDIO: the debugger's
+    {Port::a, 14U, hal::Polarity::active_high},  // SWCLK
+};
+template <std::size_t N>
+constexpr bool pins_distinct(const Pin (&pins)[N]) {
+  for (std::size_t i = 0; i < N; ++i) {
+    for (std::size_t j = i + 1U; j < N; ++j) {
+      if (pins[i].port == pins[j].port && pins[i].number == pins[j].number) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+static_assert(pins_distinct(kUsedPins), "no pin is used twice");
+
+// --- Watchdog: IWDG on the LSI (DS8626: 17..47 kHz, 32 kHz typical) -------------------
+inline constexpr std::uint32_t kLsiHz = 32000U;
+inline constexpr std::uint32_t kLsiMinHz = 17000U;
+inline constexpr std::uint32_t kLsiMaxHz = 47000U;
+inline constexpr hal::Duration kWatchdogTimeout = hal::Duration::milliseconds(100);
+// Held while a parameter sector is erased: the erase stalls every fetch from flash, the
+// loops included, for up to kFlashEraseBudget; even a fast LSI must outlast it.
+inline constexpr hal::Duration kWatchdogEraseTimeout = hal::Duration::seconds(2);
+
+// --- Flash: parameter store in sectors 1 and 2 ----------------------------------------
+// Sector 0 holds only the vector table (the chip boots from 0x08000000); the code starts
+// at sector 3 (stm32f407.ld), so an erase never touches the image.
+inline constexpr StoreWindow kParameterWindow{1U, 2U};
+inline constexpr std::uint32_t kBootRegionBytes = flash_sector_bytes(0U);
+inline constexpr std::uint32_t kCodeBase = flash_sector_base(3U);
+static_assert(kParameterWindow.valid() && kParameterWindow.base() == 0x08004000U &&
+              kParameterWindow.sector_bytes() == 16U * 1024U);
+static_assert(kParameterWindow.end() == kCodeBase && kCodeBase == 0x0800C000U);
+// DS8626, x32 parallelism: 16 KiB sector erase 250 ms typ, 500 ms max; word 16 us typ,
+// 100 us max. The waits are bounded at twice and ten times that.
+inline constexpr hal::Duration kFlashEraseBudget = hal::Duration::milliseconds(1000);
+inline constexpr hal::Duration kFlashWordBudget = hal::Duration::milliseconds(1);
+static_assert(iwdg_timeout_us(iwdg_setting(kWatchdogEraseTimeout.count_us(), kLsiHz).value,
+                              kLsiMaxHz) > kFlashEraseBudget.count_us());
+
+}  // namespace board::stm32f407

@@ -1,0 +1,72 @@
+// USART2, the operator link: 115200 8N1, interrupt-driven both ways and never blocking.
+// The receive interrupt moves each byte into a ring the background empties; the
+// background fills a transmit ring the TXE interrupt drains.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+
+#include "board/stm32f407/board.hpp"
+#include "hal/services.hpp"
+
+namespace board::stm32f407 {
+
+// Single producer, single consumer: each index has one writer context; the acquire and
+// release pair makes the byte visible before its index.
+template <std::size_t N>
+class ByteRing {
+  static_assert(N != 0U && (N & (N - 1U)) == 0U, "a power of two, so the indices wrap by masking");
+
+ public:
+  bool push(std::uint8_t b) {
+    const std::uint32_t head = head_.load(std::memory_order_relaxed);
+    if (head - tail_.load(std::memory_order_acquire) >= N) {
+      return false;
+    }
+    bytes_[head & (N - 1U)] = b;
+    head_.store(head + 1U, std::memory_order_release);
+    return true;
+  }
+  bool pop(std::uint8_t& b) {
+    const std::uint32_t tail = tail_.load(std::memory_order_relaxed);
+    if (head_.load(std::memory_order_acquire) == tail) {
+      return false;
+    }
+    b = bytes_[tail & (N - 1U)];
+    tail_.store(tail + 1U, std::memory_order_release);
+    return true;
+  }
+
+ private:
+  std::uint8_t bytes_[N] = {};
+  std::atomic<std::uint32_t> head_{0};
+  std::atomic<std::uint32_t> tail_{0};
+};
+
+using LinkRxRing = ByteRing<kLinkRxRingBytes>;
+using LinkTxRing = ByteRing<kLinkTxRingBytes>;
+
+class Usart final : public hal::SerialPort {
+ public:
+  // The rings live outside the object: all zeros, they go to .bss, while the object
+  // (which has a vtable pointer) is copied from flash at start-up.
+  constexpr Usart(LinkRxRing& rx, LinkTxRing& tx) : rx_(rx), tx_(tx) {}
+  // Pins, clock, baud divisor, then receiver, transmitter and the receive interrupt.
+  hal::Status start();
+  // The USART2 vector.
+  void on_interrupt();
+  // Bytes lost to a full receive ring, a receive overrun or a framing error.
+  std::uint32_t receive_errors() const { return receive_errors_.load(std::memory_order_relaxed); }
+
+ private:
+  std::size_t do_write(const std::uint8_t* data, std::size_t size) override;
+  std::size_t do_read(std::uint8_t* buffer, std::size_t capacity) override;
+
+  LinkRxRing& rx_;
+  LinkTxRing& tx_;
+  std::atomic<std::uint32_t> receive_errors_{0};
+  bool started_ = false;
+};
+
+}  // namespace board::stm32f407

@@ -1,0 +1,28 @@
+// Compile-time checks of the board file that need more than one header, built on every
+// preset: on the host this is the logic library the tests link, on the target it makes
+// sure the drivers and the checks agree.
+#include "board/stm32f407/board.hpp"
+
+namespace board::stm32f407 {
+namespace {
+
+// The 5 ms loop timer: 1 MHz ticks, exactly 5000 of them.
+constexpr hal::Result<TimerSetting> kSpeedTimer =
+    periodic_timer(kApb1TimerHz, kLoopTimerTickHz, kSpeedLoopPeriod.count_us(), 32U);
+static_assert(kSpeedTimer.ok() && kSpeedTimer.value.psc == 83U && kSpeedTimer.value.arr == 4999U);
+static_assert(timer_period_ns(kApb1TimerHz, kSpeedTimer.value) == 5000000U);
+
+// The watchdog: 100 ms at the typical LSI. At the datasheet's fastest LSI (68 ms) it
+// still outlasts one 40 ms service interval and a late 5 ms tick.
+constexpr hal::Result<WatchdogSetting> kWatchdog =
+    iwdg_setting(kWatchdogTimeout.count_us(), kLsiHz);
+static_assert(kWatchdog.ok() && iwdg_timeout_us(kWatchdog.value, kLsiHz) == 100000);
+static_assert(iwdg_timeout_us(kWatchdog.value, kLsiMaxHz) >
+              (kLoadLoopPeriod + kSpeedLoopPeriod).count_us());
+
+// The store's window: two equal sectors, clear of the boot sector and of the code.
+static_assert(!kParameterWindow.overlaps(kFlashBase, kBootRegionBytes));
+static_assert(!kParameterWindow.overlaps(kCodeBase, kFlashBytes - (kCodeBase - kFlashBase)));
+
+}  // namespace
+}  // namespace board::stm32f407

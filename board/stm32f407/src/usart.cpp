@@ -1,0 +1,87 @@
+#include "board/stm32f407/usart.hpp"
+
+#include "board/cortex_m/core.hpp"
+#include "board/stm32f407/gpio.hpp"
+#include "board/stm32f407/registers.hpp"
+
+namespace board::stm32f407 {
+namespace {
+
+using cortex_m::read32;
+using cortex_m::write32;
+namespace usart = reg::usart;
+
+constexpr cortex_m::Address kBase = usart::kUsart2;
+
+}  // namespace
+
+hal::Status Usart::start() {
+  if (!kLinkBaud.ok()) {
+    return hal::Status::out_of_range;
+  }
+  configure_alternate(kLinkTxPin, kLinkAlternateFunction);
+  configure_alternate(kLinkRxPin, kLinkAlternateFunction);
+  cortex_m::set_bits32(reg::rcc::kApb1enr, reg::rcc::kApb1Usart2);
+  static_cast<void>(read32(reg::rcc::kApb1enr));
+
+  write32(kBase + usart::kCr1, 0U);  // 8N1, oversampling by 16; BRR only while disabled
+  write32(kBase + usart::kBrr, kLinkBaud.value.brr);
+  write32(kBase + usart::kCr1, usart::kCr1Ue | usart::kCr1Te | usart::kCr1Re | usart::kCr1Rxneie);
+  cortex_m::nvic_set_priority(kUsart2Irq, kLinkPriority);
+  cortex_m::nvic_enable(kUsart2Irq);
+  started_ = true;
+  return hal::Status::ok;
+}
+
+void Usart::on_interrupt() {
+  const std::uint32_t sr = read32(kBase + usart::kSr);
+  if ((sr & (usart::kSrRxne | usart::kSrOre | usart::kSrFe)) != 0U) {
+    // Reading DR after SR clears RXNE, and ORE and FE with it (RM0090 30.6.1).
+    const auto byte = static_cast<std::uint8_t>(read32(kBase + usart::kDr));
+    const bool damaged = (sr & (usart::kSrOre | usart::kSrFe)) != 0U;
+    if (damaged) {
+      receive_errors_.fetch_add(1U, std::memory_order_relaxed);
+    }
+    if ((sr & usart::kSrRxne) != 0U && !rx_.push(byte)) {
+      receive_errors_.fetch_add(1U, std::memory_order_relaxed);
+    }
+  }
+  const std::uint32_t cr1 = read32(kBase + usart::kCr1);
+  if ((cr1 & usart::kCr1Txeie) != 0U && (sr & usart::kSrTxe) != 0U) {
+    std::uint8_t b = 0;
+    if (tx_.pop(b)) {
+      write32(kBase + usart::kDr, b);
+    } else {
+      // Nothing left: mute TXE until the background queues more. The background only
+      // ever sets this bit, after its bytes are in the ring, so none is stranded.
+      write32(kBase + usart::kCr1, cr1 & ~usart::kCr1Txeie);
+    }
+  }
+}
+
+std::size_t Usart::do_write(const std::uint8_t* data, std::size_t size) {
+  if (!started_) {
+    return 0;
+  }
+  std::size_t queued = 0;
+  while (queued < size && tx_.push(data[queued])) {
+    ++queued;
+  }
+  if (queued > 0U) {
+    // A read-modify-write against the interrupt, which may clear TXEIE in between: then
+    // this write sets it again and the interrupt finds the new bytes. Either way TXEIE
+    // ends up set with bytes in the ring.
+    cortex_m::set_bits32(kBase + usart::kCr1, usart::kCr1Txeie);
+  }
+  return queued;
+}
+
+std::size_t Usart::do_read(std::uint8_t* buffer, std::size_t capacity) {
+  std::size_t taken = 0;
+  while (taken < capacity && rx_.pop(buffer[taken])) {
+    ++taken;
+  }
+  return taken;
+}
+
+}  // namespace board::stm32f407
