@@ -8,6 +8,4 @@ else()
   add_subdirectory(cortex_m)
 endif()
 add_subdirectory(mps2-an386)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stm32f407/CMakeLists.txt)  # TEMP until the port lands
-  add_subdirectory(stm32f407)
-endif()
+add_subdirectory(stm32f407)

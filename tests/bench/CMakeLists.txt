@@ -6,3 +6,7 @@ saw_add_test(bench_outputs_test SOURCES outputs_test.cpp LIBS bench_core)
 saw_add_test(bench_paper_test SOURCES paper_test.cpp LIBS bench_core)
 target_compile_definitions(bench_paper_test PRIVATE SAW_BENCH="$<TARGET_FILE:saw-bench>")
 add_dependencies(bench_paper_test saw-bench)
+# The PIL target against the host one; runs the cortex-m4 preset's image under QEMU.
+saw_add_test(bench_pil_test SOURCES pil_test.cpp LIBS bench_core)
+target_compile_definitions(bench_pil_test PRIVATE SAW_BENCH="$<TARGET_FILE:saw-bench>")
+add_dependencies(bench_pil_test saw-bench)

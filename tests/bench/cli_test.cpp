@@ -35,6 +35,19 @@ TEST(BenchCommandLine, AScenarioRun) {
   EXPECT_EQ(o.settings, Args{"SET control_weight 2"});
 }
 
+TEST(BenchCommandLine, AQemuRun) {
+  const auto o = accepted({"--scenario", "s.json", "--controller", "self-tuning", "--out", "d",
+                           "--target", "qemu", "--image", "pil.elf", "--icount-shift", "4"});
+  EXPECT_EQ(o.target, "qemu");
+  EXPECT_EQ(o.image, "pil.elf");
+  EXPECT_EQ(o.icount_shift, 4);
+  // Without them: the cortex-m4 preset's image, shift 6.
+  const auto d = accepted({"--scenario", "s.json", "--controller", "self-tuning", "--out", "d",
+                           "--target", "qemu"});
+  EXPECT_TRUE(d.image.empty());
+  EXPECT_EQ(d.icount_shift, 6);
+}
+
 TEST(BenchCommandLine, APopulationRun) {
   const auto o = accepted({"--population", "1000", "--seed", "7", "--controller",
                            "self-tuning,fixed-pid", "--out", "p", "--threads", "2"});
@@ -61,7 +74,15 @@ TEST(BenchCommandLine, RefusesWhatItDoesNotKnow) {
     return a;
   };
   EXPECT_NE(refused(with({"--colour"})).find("unknown option '--colour'"), std::string::npos);
-  EXPECT_NE(refused(with({"--target", "qemu"})).find("unknown target 'qemu'"), std::string::npos);
+  EXPECT_NE(refused(with({"--target", "kvm"})).find("unknown target 'kvm'"), std::string::npos);
+  EXPECT_NE(refused(with({"--image", "x.elf"})).find("--image is for --target qemu"),
+            std::string::npos);
+  EXPECT_NE(refused(with({"--target", "qemu", "--icount-shift", "11"})).find("0 to 10"),
+            std::string::npos);
+  EXPECT_NE(refused({"--population", "3", "--seed", "1", "--controller", "all", "--out", "d",
+                     "--target", "qemu"})
+                .find("a population runs on the host target"),
+            std::string::npos);
   EXPECT_NE(refused(with({"--target"})).find("--target needs a value"), std::string::npos);
   EXPECT_NE(refused(with({"--set", "control_weight"})).find("name=value"), std::string::npos);
   EXPECT_NE(refused(with({"--set", "=2"})).find("name=value"), std::string::npos);

@@ -145,8 +145,13 @@ TEST_F(SawBench, RefusesBadInputAndReportsARefusedSetting) {
                       "paper-fig6.json --controller self-tuning --frobnicate" + out),
             2);
   EXPECT_EQ(saw_bench("--scenario " + kScenarios +
-                      "paper-fig6.json --controller self-tuning --target qemu" + out),
+                      "paper-fig6.json --controller self-tuning --target kvm" + out),
             2);
+  // No image where --image points: the run cannot happen, and says so.
+  EXPECT_EQ(saw_bench("--scenario " + kScenarios +
+                      "paper-fig6.json --controller self-tuning --target qemu --image " +
+                      dir_.string() + "/missing.elf" + out),
+            3);
   EXPECT_EQ(saw_bench("--scenario " + kScenarios +
                       "paper-fig6.json --controller self-tuning --set no_such=1" + out),
             3);

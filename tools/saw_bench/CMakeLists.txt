@@ -4,11 +4,13 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 add_library(bench_core STATIC
   src/simulated_saw.cpp src/metrics.cpp src/run.cpp
-  src/cli.cpp src/outputs.cpp src/population.cpp)
+  src/cli.cpp src/outputs.cpp src/population.cpp src/qemu_link.cpp)
 target_include_directories(bench_core PUBLIC include)
-target_link_libraries(bench_core PUBLIC firmware board_sim plant_sim
+target_link_libraries(bench_core PUBLIC firmware board_sim board_mps2_link plant_sim
   nlohmann_json::nlohmann_json Threads::Threads)
 saw_set_warnings(bench_core)
+# Where the cortex-m4 preset leaves the PIL image (bench::default_pil_image).
+target_compile_definitions(bench_core PRIVATE SAW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(saw-bench src/main.cpp)
 target_link_libraries(saw-bench PRIVATE bench_core)

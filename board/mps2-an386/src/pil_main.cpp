@@ -136,6 +136,9 @@ extern "C" int saw_main() {
     operator_link.receive(in.link, in.link_length);
     bench_clock.set(hal::Instant::from_boot(board::mps2::kSpeedLoopPeriod *
                                             static_cast<std::int64_t>(expected)));
+    // The bytes came in during the last 5 ms, so the main loop has seen them before this
+    // tick, as on the host bench and on a real board.
+    fw.background();
     speed_timer.trigger();
     const bool load_tick = expected % static_cast<std::uint32_t>(kTicksPerLoadTick) == 0U;
     if (load_tick) {
@@ -145,7 +148,7 @@ extern "C" int saw_main() {
       record_reset_cause(pil::ResetCause::watchdog);
       board::cortex_m::system_reset();
     }
-    for (int i = 0; i < kBackgroundPassesPerTick; ++i) {
+    for (int i = 1; i < kBackgroundPassesPerTick; ++i) {
       fw.background();
     }
 

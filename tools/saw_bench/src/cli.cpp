@@ -50,12 +50,14 @@ bool parse_controllers(const std::string& text, std::vector<Controller>& out, st
 }  // namespace
 
 const char* usage_text() {
-  return "usage: saw-bench --scenario FILE.json --controller C --out DIR [--target host]\n"
-         "                 [--no-plot] [--set name=value]...\n"
+  return "usage: saw-bench --scenario FILE.json --controller C --out DIR [--target host|qemu]\n"
+         "                 [--image PIL.elf] [--icount-shift N] [--no-plot] [--set name=value]...\n"
          "       saw-bench --population N --seed S --controller C[,C...]|all --out DIR\n"
          "                 [--threads T] [--set name=value]...\n"
          "  C: self-tuning, fixed-pid, constant-feed, paper-literal\n"
          "  --set sends 'SET name value' over the operator link after the controller's setup\n"
+         "  --target qemu runs the mps2-an386 PIL image (default: the cortex-m4 preset's)\n"
+         "    under qemu-system-arm in lockstep, -icount shift=N (default 6)\n"
          "exit status: 0 ok, 2 usage or malformed scenario, 3 run failed (docs/bench.md);\n"
          "  a population counts its failed runs in population.json and exits 3 only when a\n"
          "  run could not be set up\n";
@@ -80,7 +82,8 @@ ParsedCommandLine parse_command_line(const std::vector<std::string>& args) {
     }
     const bool takes_value = a == "--scenario" || a == "--controller" || a == "--out" ||
                              a == "--target" || a == "--set" || a == "--population" ||
-                             a == "--seed" || a == "--threads";
+                             a == "--seed" || a == "--threads" || a == "--image" ||
+                             a == "--icount-shift";
     if (!takes_value) {
       return refuse("unknown option '" + a + "'");
     }
@@ -95,10 +98,16 @@ ParsedCommandLine parse_command_line(const std::vector<std::string>& args) {
     } else if (a == "--out") {
       o.out_dir = v;
     } else if (a == "--target") {
-      if (v != "host") {
-        return refuse("unknown target '" + v + "' (host; qemu is not built yet)");
+      if (v != "host" && v != "qemu") {
+        return refuse("unknown target '" + v + "' (host or qemu)");
       }
       o.target = v;
+    } else if (a == "--image") {
+      o.image = v;
+    } else if (a == "--icount-shift") {
+      if (!parse_unsigned(v, o.icount_shift) || o.icount_shift > 10) {
+        return refuse("--icount-shift wants 0 to 10, got '" + v + "'");
+      }
     } else if (a == "--set") {
       const auto eq = v.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == v.size() ||
@@ -139,6 +148,9 @@ ParsedCommandLine parse_command_line(const std::vector<std::string>& args) {
     if (!have_seed) {
       return refuse("--population needs --seed, so that the logs can be drawn again");
     }
+    if (o.target != "host") {
+      return refuse("a population runs on the host target (--target qemu takes a --scenario)");
+    }
   } else {
     if (o.scenario_path.empty()) {
       return refuse("--scenario is required (or --population)");
@@ -149,6 +161,9 @@ ParsedCommandLine parse_command_line(const std::vector<std::string>& args) {
     if (have_seed) {
       return refuse("--seed is for --population; a scenario carries its own sensors.seed");
     }
+  }
+  if (o.target != "qemu" && !o.image.empty()) {
+    return refuse("--image is for --target qemu");
   }
   return {o, {}};
 }

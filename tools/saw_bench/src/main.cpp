@@ -34,7 +34,11 @@ int run_single(const bench::Options& o) {
     return kExitUsage;
   }
   const bench::Controller c = o.controllers.front();
-  const bench::RunResult r = bench::run_scenario(s, c, true, o.settings);
+  bench::Target target;
+  target.qemu = o.target == "qemu";
+  target.qemu_options.image = o.image.empty() ? bench::default_pil_image() : o.image;
+  target.qemu_options.icount_shift = o.icount_shift;
+  const bench::RunResult r = bench::run_scenario(s, c, true, o.settings, target);
   const std::string written = bench::write_run_outputs(r, s, c, o.target, o.out_dir, o.plot);
   const bench::Metrics& m = r.metrics;
   std::cout << std::fixed << s.name << ' ' << bench::name(c) << ": throughput "
@@ -45,6 +49,13 @@ int run_single(const bench::Options& o) {
             << " A s, K_j error " << m.kj_rms_rel_error << ", faults " << r.faults.size() << ", "
             << std::setprecision(0) << (r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0)
             << "x real time\n";
+  if (r.costs.measured) {
+    const bench::LoopCosts& k = r.costs;
+    std::cout << std::setprecision(0) << "instructions (qemu -icount shift=" << k.icount_shift
+              << "): 5 ms tick mean " << k.speed_mean << ", worst " << k.speed_worst << " over "
+              << k.speed_ticks << " ticks; 40 ms tick mean " << k.load_mean << ", worst "
+              << k.load_worst << " over " << k.load_ticks << " ticks\n";
+  }
   if (!written.empty()) {
     std::cerr << "saw-bench: " << written << '\n';
     return kExitRunFailed;

@@ -1,6 +1,7 @@
 #include "bench/run.hpp"
 
 #include <charconv>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -110,15 +111,37 @@ const char* name(Controller c) {
   return "?";
 }
 
+LoopCosts summarise_costs(const TickCosts& costs, int icount_shift) {
+  LoopCosts c;
+  c.icount_shift = icount_shift;
+  const auto summarise = [&](const std::vector<std::uint32_t>& counts, double& mean,
+                             double& worst) {
+    double sum = 0.0;
+    for (std::uint32_t n : counts) {
+      const double instructions = instructions_from_systick(n, icount_shift);
+      sum += instructions;
+      worst = std::max(worst, instructions);
+    }
+    mean = counts.empty() ? 0.0 : sum / static_cast<double>(counts.size());
+  };
+  summarise(costs.speed_tick, c.speed_mean, c.speed_worst);
+  summarise(costs.load_tick, c.load_mean, c.load_worst);
+  c.speed_ticks = costs.speed_tick.size();
+  c.load_ticks = costs.load_tick.size();
+  c.measured = c.speed_ticks > 0;
+  return c;
+}
+
 RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controller, bool keep_trace,
-                       const std::vector<std::string>& settings) {
+                       const std::vector<std::string>& settings, const Target& target) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult r;
-  SimulatedSaw saw(scenario);
+  SimulatedSaw saw(scenario, {}, target);
   saw.keep_telemetry(false);
   const plant_sim::LogProfile& log = saw.plant().log();
   if (saw.boot() != hal::Status::ok || saw.command("COMPUTER") != "OK") {
-    r.error = "the firmware did not start";
+    r.error = saw.link_error().empty() ? "the firmware did not start"
+                                       : "the PIL link failed: " + saw.link_error();
     return r;
   }
   saw.run_for_ms(50);
@@ -190,7 +213,11 @@ RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controlle
   saw.run_until(stopped, budget_s);
   r.returned = saw.state() == firmware::CycleState::set_next_board;
   saw.on_step(nullptr);
-  const std::uint32_t latched = saw.firmware().status().faults;
+  if (!saw.link_error().empty()) {
+    r.error = "the PIL link failed: " + saw.link_error();
+    return r;
+  }
+  const std::uint32_t latched = saw.latched_faults();
   for (int f = 0; f < firmware::kFaultCount; ++f) {
     if ((latched & (1U << static_cast<unsigned>(f))) != 0U) {
       r.faults.emplace_back(firmware::kFaults[f].name);
@@ -202,6 +229,9 @@ RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controlle
   r.sim_time_s = saw.plant().truth().time_s - start_s;
   r.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (saw.on_qemu()) {
+    r.costs = summarise_costs(saw.tick_costs(), target.qemu_options.icount_shift);
+  }
   return r;
 }
 

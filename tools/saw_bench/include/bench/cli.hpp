@@ -24,7 +24,9 @@ struct Options {
   std::string scenario_path;
   std::vector<Controller> controllers;  // one for a single run; any for a population
   std::string out_dir;
-  std::string target = "host";
+  std::string target = "host";  // host, or qemu (single runs)
+  std::string image;             // qemu: the PIL image; empty for the default
+  int icount_shift = 6;          // qemu: -icount shift
   bool plot = true;
   // Extra operator-link lines from --set name=value, sent after the controller's own.
   std::vector<std::string> settings;

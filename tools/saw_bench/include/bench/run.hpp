@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bench/metrics.hpp"
+#include "bench/simulated_saw.hpp"
 #include "plant_sim/scenario.hpp"
 
 namespace bench {
@@ -32,6 +33,16 @@ struct TraceRow {
   double oracle_feed_m_min;  // the physical limit's feed at true_x_m (0 outside the log)
 };
 
+// Instructions per interrupt on the qemu target, over the whole run.
+struct LoopCosts {
+  bool measured = false;
+  int icount_shift = 0;
+  std::size_t speed_ticks = 0, load_ticks = 0;
+  double speed_mean = 0.0, speed_worst = 0.0;  // instructions
+  double load_mean = 0.0, load_worst = 0.0;
+};
+LoopCosts summarise_costs(const TickCosts& costs, int icount_shift);
+
 struct RunResult {
   std::string error;      // a set-up failure; empty when the run happened
   bool returned = false;  // the cycle came back to the entry point after the tail stop
@@ -43,11 +54,14 @@ struct RunResult {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   std::vector<TraceRow> trace;
+  LoopCosts costs;  // qemu target only
 };
 
 // `settings` are extra operator-link lines (e.g. "SET control_weight 0.2"), sent after the
 // controller's own.
+// On the qemu target a broken PIL link ends the run with `error` set.
 RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controller,
-                       bool keep_trace = true, const std::vector<std::string>& settings = {});
+                       bool keep_trace = true, const std::vector<std::string>& settings = {},
+                       const Target& target = {});
 
 }  // namespace bench

@@ -2,6 +2,11 @@
 // virtual sawmill. The bench and the firmware's end-to-end tests both use it. Time moves
 // in 1 ms steps; the background loop runs after each, as the main loop would between
 // interrupts.
+//
+// On the qemu target the firmware is the mps2-an386 PIL image under QEMU instead: the
+// simulated board's 5 ms timer becomes the lockstep frame exchange (qemu_link.hpp), its
+// pins and operator port are read and driven from the frames, and the board's own
+// loops, watchdog and background run on the emulated Cortex-M4.
 #pragma once
 
 #include <functional>
@@ -9,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/qemu_link.hpp"
 #include "board/sim/sim_board.hpp"
 #include "firmware/firmware.hpp"
 #include "plant_sim/scenario.hpp"
@@ -17,10 +23,21 @@ namespace bench {
 
 firmware::Scaling sim_scaling();
 
+struct Target {
+  bool qemu = false;
+  QemuOptions qemu_options{};
+};
+
+// SysTick counts of each interrupt on the qemu target, one per tick that ran it.
+struct TickCosts {
+  std::vector<std::uint32_t> speed_tick;
+  std::vector<std::uint32_t> load_tick;
+};
+
 class SimulatedSaw {
  public:
   explicit SimulatedSaw(const plant_sim::Scenario& scenario,
-                        const plant_sim::PlantConfig& plant = {});
+                        const plant_sim::PlantConfig& plant = {}, Target target = {});
   SimulatedSaw(const SimulatedSaw&) = delete;
   SimulatedSaw& operator=(const SimulatedSaw&) = delete;
   SimulatedSaw(SimulatedSaw&&) = delete;
@@ -31,7 +48,12 @@ class SimulatedSaw {
   hal::Status boot();
   // A restart of the controller: the outputs drop to their reset levels and a fresh
   // firmware boots; the plant, the parameter store and the production log carry on.
+  // Host target only.
   hal::Status restart();
+  bool on_qemu() const { return target_.qemu; }
+  // Why the PIL link ended (empty while it is up, and on the host target).
+  const std::string& link_error() const { return link_error_; }
+  const TickCosts& tick_costs() const { return costs_; }
 
   void run_for_ms(int ms);
   // Runs until done() or max_s of simulated time; returns whether done() happened.
@@ -50,11 +72,14 @@ class SimulatedSaw {
   board::sim::SimBoard& board() { return board_; }
   const board::sim::SimBoard& board() const { return board_; }
   plant_sim::Sawmill& plant() { return board_.plant(); }
+  // The in-process firmware: host target only.
   firmware::Firmware& firmware() { return *firmware_; }
   const firmware::Firmware& firmware() const { return *firmware_; }
   firmware::ProductionLog& production_log() { return log_; }
   const firmware::TickWindow& window() const { return firmware_->last_window(); }
-  firmware::CycleState state() const { return firmware_->status().state; }
+  // The cycle state and the latched faults, from either target.
+  firmware::CycleState state() const;
+  std::uint32_t latched_faults() const;
   // Called after every simulated millisecond.
   void on_step(std::function<void()> hook) { hook_ = std::move(hook); }
   // Keep only the last telemetry line (long runs that parse as they go).
@@ -63,6 +88,8 @@ class SimulatedSaw {
  private:
   firmware::Io io();
   void step_1ms();
+  static void on_pil_tick(void* self);
+  void pil_tick();
 
   board::sim::SimBoard board_;
   firmware::ProductionLog log_;
@@ -73,6 +100,11 @@ class SimulatedSaw {
   std::string partial_;
   std::function<void()> hook_;
   bool keep_all_telemetry_ = true;
+  Target target_;
+  QemuLink link_;
+  std::string link_error_;
+  board::mps2::pil::OutputsPayload last_outputs_{};
+  TickCosts costs_;
 };
 
 }  // namespace bench

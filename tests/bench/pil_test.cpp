@@ -1,0 +1,141 @@
+// The processor-in-the-loop target: the mps2-an386 PIL image under QEMU against the
+// virtual sawmill (saw-bench --target qemu). Needs the cortex-m4 preset's image, which
+// tools/check builds first.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "bench/qemu_link.hpp"
+
+namespace {
+namespace pil = board::mps2::pil;
+
+const std::string kScenarios = SAW_SOURCE_DIR "/tools/scenarios/";
+
+nlohmann::json run_saw_bench(const std::string& target, const std::filesystem::path& dir) {
+  const std::string command = std::string(SAW_BENCH) + " --scenario " + kScenarios +
+                              "paper-fig6.json --controller self-tuning --no-plot --target " +
+                              target + " --out " + dir.string() + " > " + dir.string() +
+                              ".log 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
+TEST(PilTarget, PaperFig6AgreesWithTheHostTargetInEveryMetric) {
+  const auto base = std::filesystem::temp_directory_path() / "saw_pil_test";
+  std::filesystem::remove_all(base);
+  std::filesystem::create_directories(base);
+  const nlohmann::json host = run_saw_bench("host", base / "host");
+  const nlohmann::json qemu = run_saw_bench("qemu", base / "qemu");
+  ASSERT_FALSE(host.is_discarded());
+  ASSERT_FALSE(qemu.is_discarded());
+  EXPECT_EQ(qemu["target"], "qemu");
+  EXPECT_TRUE(qemu["passed"].get<bool>());
+  EXPECT_EQ(qemu["faults"], host["faults"]);
+  EXPECT_EQ(qemu["cut_complete"], host["cut_complete"]);
+  EXPECT_EQ(qemu["returned"], host["returned"]);
+  // Ratios within 0.01 absolute, the rest within 1 % relative.
+  for (const char* ratio : {"throughput_ratio", "kj_rms_rel_error"}) {
+    EXPECT_NEAR(qemu[ratio].get<double>(), host[ratio].get<double>(), 0.01) << ratio;
+  }
+  for (const char* metric : {"cut_time_s", "oracle_cut_time_s", "current_rms_error_a",
+                             "current_peak_a", "overcurrent_a_s", "mean_feed_m_min",
+                             "overtravel_m", "sim_time_s"}) {
+    const double h = host[metric].get<double>();
+    EXPECT_NEAR(qemu[metric].get<double>(), h, 0.01 * std::abs(h)) << metric;
+  }
+  // The costs were measured over the whole run: one per tick.
+  const auto& k = qemu["instructions"];
+  EXPECT_GT(k["speed_tick"]["ticks"].get<double>(), 0.99 * qemu["sim_time_s"].get<double>() * 200);
+  EXPECT_NEAR(k["load_tick"]["ticks"].get<double>(), k["speed_tick"]["ticks"].get<double>() / 8,
+              1.0);
+  EXPECT_GT(k["speed_tick"]["worst"].get<double>(), k["speed_tick"]["mean"].get<double>());
+  EXPECT_FALSE(host.contains("instructions"));
+}
+
+class PilLink : public testing::Test {
+ protected:
+  void SetUp() override {
+    bench::QemuOptions o;
+    o.image = bench::default_pil_image();
+    o.timeout_s = 60;
+    o.reply_timeout_ms = 5000;
+    ASSERT_TRUE(link_.start(o)) << link_.error();
+    EXPECT_EQ(link_.hello().reset_cause, static_cast<std::uint8_t>(pil::ResetCause::power_on));
+  }
+
+  // A tick of a carriage at rest with every contact healthy.
+  static pil::TickPayload idle_tick() {
+    pil::TickPayload t;
+    t.saw_current_counts = 0;
+    t.tachometer_counts = 2048;
+    t.armature_current_counts = 2048;
+    t.input_levels = 0xC3;  // e-stop closed, drive ready, at loading, limits closed
+    return t;
+  }
+
+  pil::NakPayload expect_nak() {
+    pil::Frame f;
+    EXPECT_TRUE(link_.receive(f)) << link_.error();
+    pil::NakPayload nak;
+    EXPECT_EQ(f.type, pil::Type::nak);
+    EXPECT_TRUE(pil::parse(f, nak));
+    return nak;
+  }
+
+  bench::QemuLink link_;
+};
+
+TEST_F(PilLink, ACorruptFrameIsRefusedAndTheBoardStaysSafe) {
+  pil::OutputsPayload out;
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_TRUE(link_.exchange(idle_tick(), out)) << link_.error();
+  }
+  std::uint8_t bytes[pil::kMaxFrameBytes];
+  const std::size_t n = pil::encode(
+      pil::make_frame(pil::Type::tick, link_.next_sequence(), idle_tick()), bytes);
+  bytes[10] ^= 0x40U;  // a sensor byte flipped on the wire
+  ASSERT_TRUE(link_.send_raw(bytes, n));
+  const pil::NakPayload nak = expect_nak();
+  EXPECT_EQ(nak.error, pil::LinkError::bad_crc);
+  EXPECT_EQ(nak.expected_sequence, link_.next_sequence());
+  // A good frame after it is refused too: the board has let go of the drive for good.
+  EXPECT_FALSE(link_.exchange(idle_tick(), out));
+  EXPECT_NE(link_.error().find("refused"), std::string::npos) << link_.error();
+}
+
+TEST_F(PilLink, ALostFrameIsASequenceErrorNotASkip) {
+  pil::OutputsPayload out;
+  ASSERT_TRUE(link_.exchange(idle_tick(), out)) << link_.error();
+  std::uint8_t bytes[pil::kMaxFrameBytes];
+  // Tick 3 where tick 2 was due: tick 2 was lost.
+  const std::size_t n = pil::encode(
+      pil::make_frame(pil::Type::tick, link_.next_sequence() + 1, idle_tick()), bytes);
+  ASSERT_TRUE(link_.send_raw(bytes, n));
+  const pil::NakPayload nak = expect_nak();
+  EXPECT_EQ(nak.error, pil::LinkError::bad_sequence);
+  EXPECT_EQ(nak.expected_sequence, 2U);
+}
+
+TEST_F(PilLink, TheBoardRunsTheLoopsOnlyOnTicksAndTheFortyMsLoopEveryEighth) {
+  pil::OutputsPayload out;
+  int load_ticks = 0;
+  for (int i = 1; i <= 80; ++i) {
+    ASSERT_TRUE(link_.exchange(idle_tick(), out)) << link_.error();
+    const bool ran = (out.flags & pil::kLoadTickRan) != 0U;
+    EXPECT_EQ(ran, i % 8 == 0) << "tick " << i;
+    load_ticks += ran ? 1 : 0;
+    EXPECT_GT(out.speed_tick_cost, 0U);
+  }
+  EXPECT_EQ(load_ticks, 10);
+  // Out of reset and with the computer not selected, the drive is off.
+  EXPECT_EQ(out.output_levels & 0x07U, 0U);
+}
+
+}  // namespace
