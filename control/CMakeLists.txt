@@ -3,3 +3,4 @@
 add_library(control STATIC src/self_tuner.cpp src/incremental_pid.cpp)
 target_include_directories(control PUBLIC include)
 saw_firmware_library(control)
+saw_hot_path(control)

@@ -15,3 +15,4 @@ add_library(firmware STATIC
 target_include_directories(firmware PUBLIC include)
 target_link_libraries(firmware PUBLIC hal control identification)
 saw_firmware_library(firmware)
+saw_hot_path(firmware SOURCES src/speed_loop.cpp src/load_loop.cpp src/cycle.cpp src/motion.cpp)

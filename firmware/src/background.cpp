@@ -53,7 +53,7 @@ void Firmware::flush_tx() {
 }
 
 void Firmware::publish_config() {
-  config_box_.publish(bg_config_);
+  config_box_.publish({bg_config_, fast_limits(bg_config_)});
 }
 
 control::SelfTunerConfig<float> tuner_config(const Config& c) {

@@ -51,6 +51,7 @@ hal::Status Firmware::start() {
   active_tuner_.store(0, std::memory_order_release);
   publish_config();
   fast_config_ = bg_config_;
+  fast_limits_ = fast_limits(fast_config_);
   fast_config_seq_ = config_box_.sequence();
   speed_pi_ = control::IncrementalPi<float>(speed_pi_config(fast_config_));
   load_config_ = bg_config_;

@@ -50,7 +50,7 @@ void Firmware::adopt_config_for_load() {
     return;
   }
   load_config_seq_ = config_box_.sequence();
-  load_config_ = config_box_.read();
+  load_config_ = config_box_.read().config;
   load_pid_.set_limits(feed_limits(load_config_));
 }
 

@@ -45,6 +45,18 @@ std::uint32_t ticks_for(float seconds) {
 
 }  // namespace
 
+Firmware::FastLimits Firmware::fast_limits(const Config& c) {
+  FastLimits l;
+  l.overcurrent_ticks = ticks_for(c.overcurrent_time_s);
+  l.saw_low_ticks = ticks_for(0.2F);
+  l.saw_stuck_ticks = ticks_for(c.sensor_stuck_time_s);
+  l.tach_lost_ticks = ticks_for(c.tach_lost_time_s);
+  l.backwards_ticks = ticks_for(0.1F);
+  const float tau = c.speed_reference_filter_s;
+  l.prefilter_gain = tau > 0.0F ? 1.0F - control::exp(-kDt / tau) : 1.0F;
+  return l;
+}
+
 void Firmware::read_inputs(FastInputs& in) {
   in.now_us = io_.clock.now().since_boot().count_us();
   const auto saw = io_.saw_current.read();
@@ -81,7 +93,7 @@ void Firmware::fast_checks(const FastInputs& in) {
   }
   const float load_a = in.saw_current_a - c.no_load_current_a;
   if (overcurrent_.update(load_a > c.current_setpoint_a + c.overcurrent_margin_a,
-                          ticks_for(c.overcurrent_time_s))) {
+                          fast_limits_.overcurrent_ticks)) {
     faults_.raise(Fault::overcurrent);
   }
   // Saw current: at a rail (open or shorted), below what a running saw draws, or frozen
@@ -99,8 +111,8 @@ void Firmware::fast_checks(const FastInputs& in) {
   frozen_feed_max_rpm_ = control::max(frozen_feed_max_rpm_, in.speed_rpm);
   const bool saw_frozen =
       same_count && frozen_feed_max_rpm_ - frozen_feed_min_rpm_ > 0.1F * frozen_feed_max_rpm_;
-  if (saw_rail_.update(saw_rail, 3) || saw_low_.update(saw_low, ticks_for(0.2F)) ||
-      saw_stuck_.update(saw_frozen, ticks_for(c.sensor_stuck_time_s)) || !in.adc_ok) {
+  if (saw_rail_.update(saw_rail, 3) || saw_low_.update(saw_low, fast_limits_.saw_low_ticks) ||
+      saw_stuck_.update(saw_frozen, fast_limits_.saw_stuck_ticks) || !in.adc_ok) {
     faults_.raise(Fault::saw_current_sensor);
   }
   // Tachometer: at a rail, frozen while the drive pushes, no speed under a large current,
@@ -129,8 +141,8 @@ void Firmware::fast_checks(const FastInputs& in) {
   const bool backwards = (engaged == Direction::forward && in.speed_rpm < -backwards_rpm) ||
                          (engaged == Direction::reverse && in.speed_rpm > backwards_rpm);
   if (tach_rail_.update(tach_rail, 3) || tach_frozen ||
-      tach_lost_.update(lost, ticks_for(c.tach_lost_time_s)) ||
-      tach_backwards_.update(backwards, ticks_for(0.1F))) {
+      tach_lost_.update(lost, fast_limits_.tach_lost_ticks) ||
+      tach_backwards_.update(backwards, fast_limits_.backwards_ticks)) {
     faults_.raise(Fault::tachometer);
   }
   last_saw_counts_ = in.saw_counts;
@@ -232,11 +244,10 @@ void Firmware::apply_outputs(const CycleOutputs& out, const FastInputs& in) {
   const CycleState s = cycle_.state();
   const bool planned_move = s == CycleState::approach || s == CycleState::entry ||
                             s == CycleState::return_to_entry || s == CycleState::return_to_loading;
-  const float tau = planned_move ? c.speed_reference_filter_s : 0.0F;
   filtered_reference_rpm_ =
-      tau > 0.0F ? filtered_reference_rpm_ +
-                       (1.0F - control::exp(-kDt / tau)) * (reference - filtered_reference_rpm_)
-                 : reference;
+      planned_move ? filtered_reference_rpm_ +
+                         fast_limits_.prefilter_gain * (reference - filtered_reference_rpm_)
+                   : reference;
   float current_a = 0.0F;
   if (dirs.forward || dirs.reverse) {
     current_a = speed_pi_.step(filtered_reference_rpm_ - in.speed_rpm);
@@ -279,7 +290,9 @@ void Firmware::publish_sample(const FastInputs& in, const CycleOutputs& out) {
 void Firmware::speed_tick() {
   if (config_box_.sequence() != fast_config_seq_) {
     fast_config_seq_ = config_box_.sequence();
-    fast_config_ = config_box_.read();
+    const PublishedConfig published = config_box_.read();
+    fast_config_ = published.config;
+    fast_limits_ = published.fast;
     const float output = speed_pi_.output();
     speed_pi_ = control::IncrementalPi<float>(speed_pi_config(fast_config_));
     speed_pi_.initialise(output, 0.0F);
@@ -293,11 +306,7 @@ void Firmware::speed_tick() {
   odometry_.on_cam(in.at_entry, c.loading_to_entry_m, c.cam_half_width_m, in.speed_rpm,
                    c.standstill_rpm);
   fast_checks(in);
-  for (int f = 0; f < kFaultCount; ++f) {
-    if ((fast_load_.slow_causes & (1U << static_cast<unsigned>(f))) != 0U) {
-      faults_.raise(static_cast<Fault>(f));
-    }
-  }
+  faults_.raise_all(fast_load_.slow_causes & kAllFaults);
   // A 40 ms overrun is counted once per answer that reports it.
   if ((fast_load_.slow_causes & bit(Fault::loop_overrun)) != 0U &&
       fast_load_.window != counted_overrun_window_) {

@@ -64,6 +64,23 @@ constexpr std::uint32_t bit(Fault f) {
 }
 
 // Latched faults with their causes; owned by the 5 ms context.
+static_assert(kFaultCount < 32, "faults are bits of one word");
+inline constexpr std::uint32_t kAllFaults = (1U << static_cast<unsigned>(kFaultCount)) - 1U;
+
+inline constexpr int kReactionCount = static_cast<int>(Reaction::immediate_stop) + 1;
+// The faults of each reaction, as bit masks.
+struct ReactionMasks {
+  std::uint32_t bits[kReactionCount];
+};
+constexpr ReactionMasks make_reaction_masks() {
+  ReactionMasks m{};
+  for (int i = 0; i < kFaultCount; ++i) {
+    m.bits[static_cast<int>(kFaults[i].reaction)] |= 1U << static_cast<unsigned>(i);
+  }
+  return m;
+}
+inline constexpr ReactionMasks kReactionMasks = make_reaction_masks();
+
 class FaultSet {
  public:
   // Latches the fault (if new) and records that its cause is present now.
@@ -84,14 +101,19 @@ class FaultSet {
   std::uint32_t latched() const { return latched_; }
   bool any() const { return latched_ != 0U; }
   bool is_latched(Fault f) const { return (latched_ & bit(f)) != 0U; }
+  // Latches every fault in `mask` (the 40 ms loop's causes, as one word).
+  void raise_all(std::uint32_t mask) {
+    latched_ |= mask;
+    causes_ |= mask;
+  }
+  // Mask tests per reaction, highest first: the 5 ms loop asks this every tick.
   Reaction worst() const {
-    Reaction worst = Reaction::warn;
-    for (int i = 0; i < kFaultCount; ++i) {
-      if ((latched_ & (1U << static_cast<unsigned>(i))) != 0U && kFaults[i].reaction > worst) {
-        worst = kFaults[i].reaction;
+    for (int r = kReactionCount - 1; r > 0; --r) {
+      if ((latched_ & kReactionMasks.bits[r]) != 0U) {
+        return static_cast<Reaction>(r);
       }
     }
-    return worst;
+    return Reaction::warn;
   }
 
  private:

@@ -70,6 +70,17 @@ class Firmware {
  private:
   // --- 5 ms context --------------------------------------------------------------
   struct FastInputs;
+  // What the 5 ms loop derives from its configuration: computed once per change, not
+  // every tick (docs/performance.md).
+  struct FastLimits {
+    std::uint32_t overcurrent_ticks = 1;
+    std::uint32_t saw_low_ticks = 1;
+    std::uint32_t saw_stuck_ticks = 1;
+    std::uint32_t tach_lost_ticks = 1;
+    std::uint32_t backwards_ticks = 1;
+    float prefilter_gain = 1.0F;  // 1 - exp(-T/tau) of the planned-move prefilter
+  };
+  static FastLimits fast_limits(const Config& c);
   void read_inputs(FastInputs& in);
   void fast_checks(const FastInputs& in);
   void apply_outputs(const CycleOutputs& cycle, const FastInputs& in);
@@ -77,6 +88,7 @@ class Firmware {
   void publish_sample(const FastInputs& in, const CycleOutputs& cycle);
 
   Config fast_config_{};
+  FastLimits fast_limits_{};
   std::uint32_t fast_config_seq_ = 0;
   CarriageCycle cycle_{};
   DirectionInterlock interlock_{};
@@ -180,7 +192,13 @@ class Firmware {
   std::size_t tx_size_ = 0;
 
   // --- shared, one writer and one reader each ------------------------------------
-  DoubleBuffer<Config> config_box_;                // background -> 5 ms and 40 ms
+  // The background derives the 5 ms loop's limits when it publishes, so adopting a
+  // change costs that loop a copy only.
+  struct PublishedConfig {
+    Config config;
+    FastLimits fast;
+  };
+  DoubleBuffer<PublishedConfig> config_box_;       // background -> 5 ms and 40 ms
   SeqLock<TickWindow> window_box_;                 // 5 ms -> 40 ms and background
   SeqLock<FastStatus> status_box_;                 // 5 ms -> background, every tick
   DoubleBuffer<LoadOutput> load_box_;              // 40 ms -> 5 ms

@@ -125,8 +125,18 @@ nlohmann::json summary_json(const RunResult& r, const plant_sim::Scenario& s, Co
     const LoopCosts& k = r.costs;
     j["instructions"] = {
         {"icount_shift", k.icount_shift},
-        {"speed_tick", {{"ticks", k.speed_ticks}, {"mean", k.speed_mean}, {"worst", k.speed_worst}}},
-        {"load_tick", {{"ticks", k.load_ticks}, {"mean", k.load_mean}, {"worst", k.load_worst}}}};
+        {"speed_tick",
+         {{"ticks", k.speed_ticks},
+          {"mean", k.speed_mean},
+          {"worst", k.speed_worst},
+          {"worst_at_s", k.speed_worst_at_s},
+          {"worst_state", k.speed_worst_state}}},
+        {"load_tick",
+         {{"ticks", k.load_ticks},
+          {"mean", k.load_mean},
+          {"worst", k.load_worst},
+          {"worst_at_s", k.load_worst_at_s},
+          {"worst_state", k.load_worst_state}}}};
   }
   const std::string why = verdict(r, s);
   j["passed"] = why.empty();
@@ -255,6 +265,25 @@ std::string write_run_outputs(const RunResult& r, const plant_sim::Scenario& s, 
     write_trace_csv(r, out);
     if (!out) {
       return dir + "/trace.csv: cannot be written";
+    }
+  }
+  if (r.costs.measured) {
+    // One row per 5 ms tick: what each interrupt cost, in instructions.
+    std::ofstream out(dir + "/costs.csv");
+    out << "tick,time_s,state,speed_tick_instructions,load_tick_instructions\n";
+    std::size_t load = 0;
+    for (const TickCost& t : r.tick_costs.speed_tick) {
+      out << t.tick << ',' << 0.005 * t.tick << ',' << firmware::name(t.state) << ','
+          << instructions_from_systick(t.systick_counts, r.costs.icount_shift) << ',';
+      if (load < r.tick_costs.load_tick.size() && r.tick_costs.load_tick[load].tick == t.tick) {
+        out << instructions_from_systick(r.tick_costs.load_tick[load].systick_counts,
+                                         r.costs.icount_shift);
+        ++load;
+      }
+      out << '\n';
+    }
+    if (!out) {
+      return dir + "/costs.csv: cannot be written";
     }
   }
   if (plot) {

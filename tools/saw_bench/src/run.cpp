@@ -114,18 +114,23 @@ const char* name(Controller c) {
 LoopCosts summarise_costs(const TickCosts& costs, int icount_shift) {
   LoopCosts c;
   c.icount_shift = icount_shift;
-  const auto summarise = [&](const std::vector<std::uint32_t>& counts, double& mean,
-                             double& worst) {
+  const auto summarise = [&](const std::vector<TickCost>& ticks, double& mean, double& worst,
+                             double& worst_at_s, std::string& worst_state) {
     double sum = 0.0;
-    for (std::uint32_t n : counts) {
-      const double instructions = instructions_from_systick(n, icount_shift);
+    for (const TickCost& t : ticks) {
+      const double instructions = instructions_from_systick(t.systick_counts, icount_shift);
       sum += instructions;
-      worst = std::max(worst, instructions);
+      if (instructions > worst) {
+        worst = instructions;
+        worst_at_s = 0.005 * t.tick;
+        worst_state = firmware::name(t.state);
+      }
     }
-    mean = counts.empty() ? 0.0 : sum / static_cast<double>(counts.size());
+    mean = ticks.empty() ? 0.0 : sum / static_cast<double>(ticks.size());
   };
-  summarise(costs.speed_tick, c.speed_mean, c.speed_worst);
-  summarise(costs.load_tick, c.load_mean, c.load_worst);
+  summarise(costs.speed_tick, c.speed_mean, c.speed_worst, c.speed_worst_at_s,
+            c.speed_worst_state);
+  summarise(costs.load_tick, c.load_mean, c.load_worst, c.load_worst_at_s, c.load_worst_state);
   c.speed_ticks = costs.speed_tick.size();
   c.load_ticks = costs.load_tick.size();
   c.measured = c.speed_ticks > 0;
@@ -231,6 +236,7 @@ RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controlle
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (saw.on_qemu()) {
     r.costs = summarise_costs(saw.tick_costs(), target.qemu_options.icount_shift);
+    r.tick_costs = saw.tick_costs();
   }
   return r;
 }

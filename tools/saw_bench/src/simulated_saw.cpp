@@ -80,9 +80,11 @@ void SimulatedSaw::pil_tick() {
                                         kWireOutputPolarity[i]));
   }
   b.operator_link().write(out.link, out.link_length);
-  costs_.speed_tick.push_back(out.speed_tick_cost);
+  const auto tick = static_cast<std::uint32_t>(costs_.speed_tick.size() + 1U);
+  const auto state = static_cast<firmware::CycleState>(out.state);
+  costs_.speed_tick.push_back({out.speed_tick_cost, tick, state});
   if ((out.flags & pil::kLoadTickRan) != 0U) {
-    costs_.load_tick.push_back(out.load_tick_cost);
+    costs_.load_tick.push_back({out.load_tick_cost, tick, state});
   }
   last_outputs_ = out;
 }

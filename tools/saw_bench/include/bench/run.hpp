@@ -40,6 +40,9 @@ struct LoopCosts {
   std::size_t speed_ticks = 0, load_ticks = 0;
   double speed_mean = 0.0, speed_worst = 0.0;  // instructions
   double load_mean = 0.0, load_worst = 0.0;
+  // Where each worst case happened: the tick's time since boot and the cycle state.
+  double speed_worst_at_s = 0.0, load_worst_at_s = 0.0;
+  std::string speed_worst_state, load_worst_state;
 };
 LoopCosts summarise_costs(const TickCosts& costs, int icount_shift);
 
@@ -54,7 +57,8 @@ struct RunResult {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   std::vector<TraceRow> trace;
-  LoopCosts costs;  // qemu target only
+  LoopCosts costs;         // qemu target only
+  TickCosts tick_costs;    // qemu target only: every tick's cost, for costs.csv
 };
 
 // `settings` are extra operator-link lines (e.g. "SET control_weight 0.2"), sent after the

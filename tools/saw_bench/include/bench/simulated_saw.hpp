@@ -28,10 +28,16 @@ struct Target {
   QemuOptions qemu_options{};
 };
 
-// SysTick counts of each interrupt on the qemu target, one per tick that ran it.
+// SysTick counts of each interrupt on the qemu target, one per tick that ran it, with
+// the tick's number and the cycle state it left.
+struct TickCost {
+  std::uint32_t systick_counts;
+  std::uint32_t tick;
+  firmware::CycleState state;
+};
 struct TickCosts {
-  std::vector<std::uint32_t> speed_tick;
-  std::vector<std::uint32_t> load_tick;
+  std::vector<TickCost> speed_tick;
+  std::vector<TickCost> load_tick;
 };
 
 class SimulatedSaw {
