@@ -12,7 +12,7 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
 set(SAW_CPU_FLAGS "-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard")
 set(CMAKE_CXX_FLAGS_INIT
-    "${SAW_CPU_FLAGS} -fno-exceptions -fno-rtti -ffunction-sections -fdata-sections -fno-threadsafe-statics")
+    "${SAW_CPU_FLAGS} -fno-exceptions -fno-rtti -ffunction-sections -fdata-sections -fno-threadsafe-statics -fcallgraph-info=su")
 set(CMAKE_C_FLAGS_INIT "${SAW_CPU_FLAGS} -ffunction-sections -fdata-sections")
 
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)

@@ -22,16 +22,4 @@ saw_add_image(saw-mps2 LINKER_SCRIPT ${script}
 saw_add_image(saw-mps2-pil LINKER_SCRIPT ${script}
   SOURCES src/pil_main.cpp src/vectors.cpp LIBS board_mps2 firmware)
 
-# The self-checks: the same main.cpp with its probes compiled in (src/mps2_checks.hpp).
-foreach(check IN ITEMS periods:1 hang-speed:2 hang-load:3)
-  string(REPLACE ":" ";" parts ${check})
-  list(GET parts 0 check_name)
-  list(GET parts 1 check_number)
-  set(image saw-mps2-check-${check_name})
-  saw_add_image(${image} LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2-an386-test.ld HEAP
-    SOURCES src/main.cpp src/vectors.cpp src/mps2_checks.cpp LIBS board_mps2 firmware)
-  target_compile_definitions(${image} PRIVATE SAW_MPS2_CHECK=${check_number})
-  target_include_directories(${image} PRIVATE src)
-  add_test(NAME mps2.${check_name} COMMAND ${image})
-endforeach()
 target_include_directories(saw-mps2 PRIVATE src)

@@ -194,8 +194,17 @@ void Firmware::load_tick() {
     causes |= bit(Fault::loop_overrun);  // the previous tick took more than half its period
     overran_ = false;
   }
-  // Exactly one new window per 40 ms tick; a repeat or a gap is a missed deadline.
-  if (window_seen_ && w.number != last_window_number_ + 1U) {
+  // Exactly one new window per 40 ms tick; a repeat or a gap is a missed deadline,
+  // unless a parameter save stalled the CPU (store_writes_): the two loops' ticks then
+  // come out of their phase, and two windows later they are back in it.
+  const std::uint32_t store_writes = store_writes_.load(std::memory_order_acquire);
+  if (store_writes != load_store_writes_ || (store_writes & 1U) != 0U) {
+    stall_excused_windows_ = 2;
+  }
+  load_store_writes_ = store_writes;
+  const bool stall_excused = stall_excused_windows_ > 0U;
+  stall_excused_windows_ -= stall_excused ? 1U : 0U;
+  if (!stall_excused && window_seen_ && w.number != last_window_number_ + 1U) {
     causes |= bit(Fault::loop_overrun);
   }
   const std::uint32_t ticks_between = w.ticks - last_window_ticks_;

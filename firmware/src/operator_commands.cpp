@@ -221,7 +221,9 @@ void Firmware::handle_line(const char* line, std::size_t length) {
       reply_error(kErrWrongState, "save only with the carriage at rest");
       return;
     }
+    store_writes_.fetch_add(1U, std::memory_order_release);  // odd: the CPU may stall
     const StoreOutcome o = storage_.save(bg_config_);
+    store_writes_.fetch_add(1U, std::memory_order_release);
     if (o == StoreOutcome::saved) {
       char text[48];
       TextWriter w(text, sizeof(text));

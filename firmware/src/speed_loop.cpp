@@ -148,8 +148,13 @@ void Firmware::fast_checks(const FastInputs& in) {
   last_saw_counts_ = in.saw_counts;
   last_tach_counts_ = in.tach_counts;
 
-  // Deadlines: this loop's own period, and the 40 ms loop answering in time.
-  if (last_tick_us_ >= 0 && in.now_us - last_tick_us_ > kSpeedPeriod.count_us() * 3 / 2) {
+  // Deadlines: this loop's own period, and the 40 ms loop answering in time. A tick
+  // late because a parameter save stalled the CPU is excused (store_writes_).
+  const std::uint32_t store_writes = store_writes_.load(std::memory_order_acquire);
+  const bool store_stall = store_writes != last_store_writes_ || (store_writes & 1U) != 0U;
+  last_store_writes_ = store_writes;
+  if (!store_stall && last_tick_us_ >= 0 &&
+      in.now_us - last_tick_us_ > kSpeedPeriod.count_us() * 3 / 2) {
     faults_.raise(Fault::loop_overrun);
     ++overruns_;
   }

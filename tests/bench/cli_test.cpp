@@ -42,8 +42,8 @@ TEST(BenchCommandLine, AQemuRun) {
   EXPECT_EQ(o.image, "pil.elf");
   EXPECT_EQ(o.icount_shift, 4);
   // Without them: the cortex-m4 preset's image, shift 6.
-  const auto d = accepted({"--scenario", "s.json", "--controller", "self-tuning", "--out", "d",
-                           "--target", "qemu"});
+  const auto d = accepted(
+      {"--scenario", "s.json", "--controller", "self-tuning", "--out", "d", "--target", "qemu"});
   EXPECT_TRUE(d.image.empty());
   EXPECT_EQ(d.icount_shift, 6);
 }

@@ -22,7 +22,8 @@ nlohmann::json run_saw_bench(const std::string& target, const std::filesystem::p
                               "paper-fig6.json --controller self-tuning --no-plot --target " +
                               target + " --out " + dir.string() + " > " + dir.string() +
                               ".log 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  const int status = std::system(command.c_str());  // NOLINT(cert-env33-c): the tool under test
+  EXPECT_EQ(status, 0) << command;
   std::ifstream in(dir / "summary.json");
   return nlohmann::json::parse(in, nullptr, false);
 }
@@ -44,9 +45,9 @@ TEST(PilTarget, PaperFig6AgreesWithTheHostTargetInEveryMetric) {
   for (const char* ratio : {"throughput_ratio", "kj_rms_rel_error"}) {
     EXPECT_NEAR(qemu[ratio].get<double>(), host[ratio].get<double>(), 0.01) << ratio;
   }
-  for (const char* metric : {"cut_time_s", "oracle_cut_time_s", "current_rms_error_a",
-                             "current_peak_a", "overcurrent_a_s", "mean_feed_m_min",
-                             "overtravel_m", "sim_time_s"}) {
+  for (const char* metric :
+       {"cut_time_s", "oracle_cut_time_s", "current_rms_error_a", "current_peak_a",
+        "overcurrent_a_s", "mean_feed_m_min", "overtravel_m", "sim_time_s"}) {
     const double h = host[metric].get<double>();
     EXPECT_NEAR(qemu[metric].get<double>(), h, 0.01 * std::abs(h)) << metric;
   }
@@ -56,6 +57,10 @@ TEST(PilTarget, PaperFig6AgreesWithTheHostTargetInEveryMetric) {
   EXPECT_NEAR(k["load_tick"]["ticks"].get<double>(), k["speed_tick"]["ticks"].get<double>() / 8,
               1.0);
   EXPECT_GT(k["speed_tick"]["worst"].get<double>(), k["speed_tick"]["mean"].get<double>());
+  // The budgets (docs/performance.md): under -icount the counts are deterministic, so
+  // this is a measurement, not a timing.
+  EXPECT_LE(k["speed_tick"]["worst"].get<double>(), 1500.0);
+  EXPECT_LE(k["load_tick"]["worst"].get<double>(), 20000.0);
   EXPECT_FALSE(host.contains("instructions"));
 }
 
@@ -98,8 +103,8 @@ TEST_F(PilLink, ACorruptFrameIsRefusedAndTheBoardStaysSafe) {
     ASSERT_TRUE(link_.exchange(idle_tick(), out)) << link_.error();
   }
   std::uint8_t bytes[pil::kMaxFrameBytes];
-  const std::size_t n = pil::encode(
-      pil::make_frame(pil::Type::tick, link_.next_sequence(), idle_tick()), bytes);
+  const std::size_t n =
+      pil::encode(pil::make_frame(pil::Type::tick, link_.next_sequence(), idle_tick()), bytes);
   bytes[10] ^= 0x40U;  // a sensor byte flipped on the wire
   ASSERT_TRUE(link_.send_raw(bytes, n));
   const pil::NakPayload nak = expect_nak();
@@ -115,8 +120,8 @@ TEST_F(PilLink, ALostFrameIsASequenceErrorNotASkip) {
   ASSERT_TRUE(link_.exchange(idle_tick(), out)) << link_.error();
   std::uint8_t bytes[pil::kMaxFrameBytes];
   // Tick 3 where tick 2 was due: tick 2 was lost.
-  const std::size_t n = pil::encode(
-      pil::make_frame(pil::Type::tick, link_.next_sequence() + 1, idle_tick()), bytes);
+  const std::size_t n =
+      pil::encode(pil::make_frame(pil::Type::tick, link_.next_sequence() + 1, idle_tick()), bytes);
   ASSERT_TRUE(link_.send_raw(bytes, n));
   const pil::NakPayload nak = expect_nak();
   EXPECT_EQ(nak.error, pil::LinkError::bad_sequence);

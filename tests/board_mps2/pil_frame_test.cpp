@@ -52,7 +52,7 @@ TEST(PilFrame, TickRoundTripsThroughTheDecoder) {
   EXPECT_EQ(back.armature_current_counts, 7);
   EXPECT_EQ(back.input_levels, 0xA5);
   ASSERT_EQ(back.link_length, 6);
-  EXPECT_EQ(std::string(reinterpret_cast<const char*>(back.link), 6), "START\n");
+  EXPECT_EQ(std::string(back.link, back.link + 6), "START\n");
 }
 
 TEST(PilFrame, OutputsRoundTripWithEveryField) {
@@ -129,8 +129,8 @@ TEST(PilFrame, AnOverlongLengthIsAnErrorAndTheDecoderResynchronises) {
 
 TEST(PilFrame, BackToBackFramesDecodeInOrder) {
   auto bytes = bytes_of(pil::make_frame(pil::Type::tick, 1, sample_tick()));
-  const auto second = bytes_of(pil::make_frame(pil::Type::nak, 2,
-                                               pil::NakPayload{pil::LinkError::bad_sequence, 2}));
+  const auto second = bytes_of(
+      pil::make_frame(pil::Type::nak, 2, pil::NakPayload{pil::LinkError::bad_sequence, 2}));
   bytes.insert(bytes.end(), second.begin(), second.end());
   pil::Decoder d;
   std::vector<std::uint32_t> sequences;

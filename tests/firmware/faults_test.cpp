@@ -284,6 +284,22 @@ TEST_F(Faults, ALateSpeedTickIsAnOverrun) {
   EXPECT_LE(took, budget_ms(Fault::loop_overrun));
 }
 
+// A single-bank flash (the STM32F407's) stalls the CPU through a sector erase, for up to
+// 0.5 s: the tick after it is late by design. Saves happen at rest only.
+TEST_F(Faults, ASaveThatStallsTheCpuIsNotAnOverrun) {
+  ASSERT_EQ(sim_.state(), CycleState::idle);
+  sim_.board().parameter_store().on_erase(
+      [&] { sim_.board().stall(hal::Duration::milliseconds(300)); });
+  ASSERT_EQ(sim_.command("SAVE"), "OK saved sequence=1");
+  sim_.run_for_ms(200);
+  EXPECT_FALSE(latched(Fault::loop_overrun));
+  EXPECT_EQ(sim_.firmware().status().overruns, 0U);
+  // The same stall outside a save is an overrun: the excuse is the save's alone.
+  sim_.board().stall(hal::Duration::milliseconds(300));
+  sim_.run_for_ms(20);
+  EXPECT_TRUE(latched(Fault::loop_overrun));
+}
+
 class RemoteControlSilent : public FaultFixture<testing::TestWithParam<CycleState>> {};
 
 TEST_P(RemoteControlSilent, TimesOutAndStops) {

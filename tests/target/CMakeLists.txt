@@ -55,3 +55,20 @@ saw_add_target_test(step_cost_target SOURCES ${control_tests}/step_cost_test.cpp
   LIBS control control_reference_target)
 saw_add_target_test(self_tuner_target SOURCES ${control_tests}/self_tuner_test.cpp
   LIBS control control_reference_target)
+
+# The timer-driven image's self-checks: board/mps2-an386/src/main.cpp with its probes
+# compiled in (board/mps2-an386/src/mps2_checks.hpp, mps2_checks.cpp here): the loop
+# periods against the free-running timer, and a hang in either loop reset by the watchdog.
+set(mps2_dir ${PROJECT_SOURCE_DIR}/board/mps2-an386)
+foreach(check IN ITEMS periods:1 hang-speed:2 hang-load:3)
+  string(REPLACE ":" ";" parts ${check})
+  list(GET parts 0 check_name)
+  list(GET parts 1 check_number)
+  set(image saw-mps2-check-${check_name})
+  saw_add_image(${image} LINKER_SCRIPT ${test_script} HEAP
+    SOURCES ${mps2_dir}/src/main.cpp ${mps2_dir}/src/vectors.cpp mps2_checks.cpp
+    LIBS board_mps2 firmware)
+  target_compile_definitions(${image} PRIVATE SAW_MPS2_CHECK=${check_number})
+  target_include_directories(${image} PRIVATE ${mps2_dir}/src)
+  add_test(NAME mps2.${check_name} COMMAND ${image})
+endforeach()

@@ -72,7 +72,6 @@ extern "C" int saw_main() {
 }
 
 extern "C" void saw_after_main(int result) {
-  std::fflush(stdout);
+  (void)std::fflush(stdout);
   board::cortex_m::semihosting::exit(result);
 }
-

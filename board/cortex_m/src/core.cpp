@@ -7,9 +7,15 @@ void enable_fpu() {
   asm volatile("dsb\n\tisb" ::: "memory");
 }
 
-void nvic_enable(unsigned irq) { write32(kNvicIser + 4U * (irq / 32U), 1U << (irq % 32U)); }
-void nvic_disable(unsigned irq) { write32(kNvicIcer + 4U * (irq / 32U), 1U << (irq % 32U)); }
-void nvic_set_pending(unsigned irq) { write32(kNvicIspr + 4U * (irq / 32U), 1U << (irq % 32U)); }
+void nvic_enable(unsigned irq) {
+  write32(kNvicIser + 4U * (irq / 32U), 1U << (irq % 32U));
+}
+void nvic_disable(unsigned irq) {
+  write32(kNvicIcer + 4U * (irq / 32U), 1U << (irq % 32U));
+}
+void nvic_set_pending(unsigned irq) {
+  write32(kNvicIspr + 4U * (irq / 32U), 1U << (irq % 32U));
+}
 
 void nvic_set_priority(unsigned irq, std::uint8_t priority) {
   const Address word = kNvicIpr + 4U * (irq / 4U);

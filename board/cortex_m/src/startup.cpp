@@ -16,7 +16,6 @@ extern std::uint32_t __bss_end;
 using Constructor = void (*)();
 extern Constructor __init_array_start[];
 extern Constructor __init_array_end[];
-
 }
 // NOLINTEND(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp)
 

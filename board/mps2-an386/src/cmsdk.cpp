@@ -53,7 +53,8 @@ constexpr std::uint32_t kTicksPerUs = kSystemClockHz / 1'000'000U;
 
 void CmsdkUart::start(std::uint32_t baud, unsigned rx_irq, bool rx_interrupt) {
   write32(base_ + kUartBaudDiv, baud_divider(baud));
-  write32(base_ + kUartCtrl, kCtrlTxEnable | kCtrlRxEnable | (rx_interrupt ? kCtrlRxInterrupt : 0U));
+  write32(base_ + kUartCtrl,
+          kCtrlTxEnable | kCtrlRxEnable | (rx_interrupt ? kCtrlRxInterrupt : 0U));
   if (rx_interrupt) {
     cortex_m::nvic_set_priority(rx_irq, kUartRxPriority);
     cortex_m::nvic_enable(rx_irq);

@@ -44,7 +44,9 @@ hal::Status LockstepWatchdog::do_start(hal::Duration timeout) {
   return hal::Status::ok;
 }
 
-bool LockstepWatchdog::expired() { return started_ && clock_.now() - last_service_ > timeout_; }
+bool LockstepWatchdog::expired() {
+  return started_ && clock_.now() - last_service_ > timeout_;
+}
 
 void FrameSerial::receive(const std::uint8_t* data, std::size_t size) {
   for (std::size_t i = 0; i < size; ++i) {

@@ -33,9 +33,15 @@ FreeRunningClock clock;
 
 }  // namespace
 
-extern "C" void mps2_timer0() { speed_timer.fire(); }
-extern "C" void mps2_timer1() { load_timer.fire(); }
-extern "C" void mps2_uart0_rx() { operator_uart.service_receive(); }
+extern "C" void mps2_timer0() {
+  speed_timer.fire();
+}
+extern "C" void mps2_timer1() {
+  load_timer.fire();
+}
+extern "C" void mps2_uart0_rx() {
+  operator_uart.service_receive();
+}
 extern "C" void mps2_nmi() {
   // The watchdog's first expiry: the loops are stuck. Drop the outputs, note why, and
   // reset now (the hardware's second expiry is the backstop).
@@ -45,7 +51,9 @@ extern "C" void mps2_nmi() {
   board::mps2::checks::on_watchdog_interrupt(clock);
   board::cortex_m::system_reset();
 }
-extern "C" void saw_after_main(int result) { board::mps2::checks::after_main(result); }
+extern "C" void saw_after_main(int result) {
+  board::mps2::checks::after_main(result);
+}
 
 extern "C" int saw_main() {
   const pil::ResetCause cause = take_reset_cause();

@@ -34,13 +34,17 @@ inline void at_boot(pil::ResetCause /*cause*/, const PinImage& /*pins*/) {}
 inline void install(CmsdkTimer& /*speed*/, CmsdkTimer& /*load*/, FreeRunningClock& /*clock*/) {}
 inline void in_main_loop(const firmware::FastStatus& /*status*/) {}
 inline void on_watchdog_interrupt(FreeRunningClock& /*clock*/) {}
-[[noreturn]] inline void after_main(int /*result*/) { cortex_m::system_reset(); }
+[[noreturn]] inline void after_main(int /*result*/) {
+  cortex_m::system_reset();
+}
 #else
 void at_boot(pil::ResetCause cause, const PinImage& pins);
 void install(CmsdkTimer& speed, CmsdkTimer& load, FreeRunningClock& clock);
 void in_main_loop(const firmware::FastStatus& status);
 void on_watchdog_interrupt(FreeRunningClock& clock);
-[[noreturn]] inline void after_main(int result) { cortex_m::semihosting::exit(result); }
+[[noreturn]] inline void after_main(int result) {
+  cortex_m::semihosting::exit(result);
+}
 #endif
 
 }  // namespace board::mps2::checks

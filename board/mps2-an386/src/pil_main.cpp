@@ -50,15 +50,21 @@ void safe_outputs() {
 
 }  // namespace
 
-extern "C" void mps2_timer0() { speed_timer.fire(); }
-extern "C" void mps2_timer1() { load_timer.fire(); }
+extern "C" void mps2_timer0() {
+  speed_timer.fire();
+}
+extern "C" void mps2_timer1() {
+  load_timer.fire();
+}
 extern "C" void mps2_nmi() {
   // The backstop expired: the frame loop itself is stuck.
   safe_outputs();
   record_reset_cause(pil::ResetCause::watchdog);
   board::cortex_m::system_reset();
 }
-extern "C" void saw_after_main(int /*result*/) { board::cortex_m::system_reset(); }
+extern "C" void saw_after_main(int /*result*/) {
+  board::cortex_m::system_reset();
+}
 
 extern "C" int saw_main() {
   const pil::ResetCause cause = take_reset_cause();
@@ -90,8 +96,8 @@ extern "C" int saw_main() {
 
   CmsdkWatchdog backstop;
   backstop.start(kBackstopTimeout);
-  send(pil::make_frame(pil::Type::hello, 0, pil::HelloPayload{static_cast<std::uint8_t>(cause),
-                                                              exception}));
+  send(pil::make_frame(pil::Type::hello, 0,
+                       pil::HelloPayload{static_cast<std::uint8_t>(cause), exception}));
 
   pil::Decoder decoder;
   std::uint32_t expected = 1;

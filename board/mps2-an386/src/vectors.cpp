@@ -1,19 +1,29 @@
 // The mps2-an386 vector table: the Cortex-M4's 16 system exceptions and the board's 32
 // interrupts. An image defines the handlers it uses; every other vector records an
 // unexpected exception and resets (board/cortex_m/startup.cpp).
+#include "board/mps2/vectors.hpp"
 #include "board/cortex_m/startup.hpp"
 #include "board/mps2/board.hpp"
-#include "board/mps2/vectors.hpp"
 
 using board::cortex_m::Vector;
 
 extern "C" {
 // Weak: an image that does not define one gets the unexpected-exception path.
-[[gnu::weak]] void mps2_nmi() { unexpected_exception(); }
-[[gnu::weak]] void mps2_uart0_rx() { unexpected_exception(); }
-[[gnu::weak]] void mps2_uart1_rx() { unexpected_exception(); }
-[[gnu::weak]] void mps2_timer0() { unexpected_exception(); }
-[[gnu::weak]] void mps2_timer1() { unexpected_exception(); }
+[[gnu::weak]] void mps2_nmi() {
+  unexpected_exception();
+}
+[[gnu::weak]] void mps2_uart0_rx() {
+  unexpected_exception();
+}
+[[gnu::weak]] void mps2_uart1_rx() {
+  unexpected_exception();
+}
+[[gnu::weak]] void mps2_timer0() {
+  unexpected_exception();
+}
+[[gnu::weak]] void mps2_timer1() {
+  unexpected_exception();
+}
 }
 
 namespace {

@@ -113,6 +113,9 @@ hal::Status SimParameterStore::do_erase_sector(std::size_t sector) {
   if (sector >= kParameterSectors) {
     return hal::Status::out_of_range;
   }
+  if (erase_hook_) {
+    erase_hook_();
+  }
   const std::size_t base = sector * kParameterSectorBytes;
   for (std::size_t i = 0; i < kParameterSectorBytes; ++i) {
     if (!spend_byte()) {

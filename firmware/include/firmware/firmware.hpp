@@ -112,6 +112,7 @@ class Firmware {
   hal::Counts last_tach_counts_ = 0;
   std::uint32_t ticks_ = 0;
   std::int64_t last_tick_us_ = -1;
+  std::uint32_t last_store_writes_ = 0;
   std::uint32_t last_load_seq_ = 0;
   std::uint32_t load_stale_ticks_ = 0;
   std::uint32_t overruns_ = 0;
@@ -138,6 +139,8 @@ class Firmware {
   std::uint32_t last_window_number_ = 0;
   std::uint32_t last_window_ticks_ = 0;
   bool window_seen_ = false;
+  std::uint32_t load_store_writes_ = 0;
+  std::uint32_t stall_excused_windows_ = 0;
   bool overran_ = false;
   std::uint32_t low_current_windows_ = 0;
   float feed_rpm_ = 0.0F;
@@ -211,6 +214,10 @@ class Firmware {
   std::atomic<std::uint32_t> last_link_rx_ms_{0};  // background -> 40 ms (32-bit: lock-free
                                                    // on the Cortex-M4; compared by difference)
   std::atomic<bool> remote_control_{false};        // background -> 40 ms
+  // background -> 5 ms: odd while a parameter save is under way. A single-bank flash
+  // stalls the CPU through a sector erase (the STM32F407's for up to 0.5 s), so the
+  // first tick after it is late by design, not an overrun. Saves happen at rest only.
+  std::atomic<std::uint32_t> store_writes_{0};
 
   Io io_;
   Scaling scaling_;

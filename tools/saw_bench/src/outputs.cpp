@@ -123,20 +123,19 @@ nlohmann::json summary_json(const RunResult& r, const plant_sim::Scenario& s, Co
   j["speed_x"] = r.wall_time_s > 0.0 ? r.sim_time_s / r.wall_time_s : 0.0;
   if (r.costs.measured) {
     const LoopCosts& k = r.costs;
-    j["instructions"] = {
-        {"icount_shift", k.icount_shift},
-        {"speed_tick",
-         {{"ticks", k.speed_ticks},
-          {"mean", k.speed_mean},
-          {"worst", k.speed_worst},
-          {"worst_at_s", k.speed_worst_at_s},
-          {"worst_state", k.speed_worst_state}}},
-        {"load_tick",
-         {{"ticks", k.load_ticks},
-          {"mean", k.load_mean},
-          {"worst", k.load_worst},
-          {"worst_at_s", k.load_worst_at_s},
-          {"worst_state", k.load_worst_state}}}};
+    j["instructions"] = {{"icount_shift", k.icount_shift},
+                         {"speed_tick",
+                          {{"ticks", k.speed_ticks},
+                           {"mean", k.speed_mean},
+                           {"worst", k.speed_worst},
+                           {"worst_at_s", k.speed_worst_at_s},
+                           {"worst_state", k.speed_worst_state}}},
+                         {"load_tick",
+                          {{"ticks", k.load_ticks},
+                           {"mean", k.load_mean},
+                           {"worst", k.load_worst},
+                           {"worst_at_s", k.load_worst_at_s},
+                           {"worst_state", k.load_worst_state}}}};
   }
   const std::string why = verdict(r, s);
   j["passed"] = why.empty();

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -27,7 +28,9 @@ std::string default_pil_image() {
   return std::string(SAW_SOURCE_DIR) + "/build/cortex-m4/board/mps2-an386/saw-mps2-pil.elf";
 }
 
-QemuLink::~QemuLink() { stop(); }
+QemuLink::~QemuLink() {
+  stop();
+}
 
 std::string QemuLink::qemu_messages() const {
   std::ifstream in(stderr_path_);
@@ -65,7 +68,8 @@ void QemuLink::stop() {
     pid_ = -1;
   }
   if (!stderr_path_.empty()) {
-    std::remove(stderr_path_.c_str());
+    std::error_code ignored;  // a file already gone is no error here
+    std::filesystem::remove(stderr_path_, ignored);
     stderr_path_.clear();
   }
 }
@@ -83,13 +87,14 @@ bool QemuLink::start(const QemuOptions& o) {
   const std::string limit = std::to_string(o.timeout_s);
   const std::string icount = "shift=" + std::to_string(o.icount_shift) + ",sleep=off";
   // UART0 (the operator port) is unused: the operator link rides in the frames.
-  std::vector<std::string> args = {"timeout", "--kill-after=5", limit, "qemu-system-arm",
-                                   "-M", "mps2-an386", "-cpu", "cortex-m4", "-display", "none",
-                                   "-monitor", "none", "-serial", "null", "-serial", "stdio",
-                                   "-icount", icount, "-kernel", o.image};
+  std::vector<std::string> args = {"timeout",  "--kill-after=5", limit,      "qemu-system-arm",
+                                   "-M",       "mps2-an386",     "-cpu",     "cortex-m4",
+                                   "-display", "none",           "-monitor", "none",
+                                   "-serial",  "null",           "-serial",  "stdio",
+                                   "-icount",  icount,           "-kernel",  o.image};
+  static std::atomic<unsigned> links{0};  // several links in one process (population threads)
   stderr_path_ = (std::filesystem::temp_directory_path() /
-                  ("saw-qemu-" + std::to_string(getpid()) + "-" +
-                   std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".log"))
+                  ("saw-qemu-" + std::to_string(getpid()) + "-" + std::to_string(links++) + ".log"))
                      .string();
   pid_ = fork();
   if (pid_ < 0) {
@@ -120,7 +125,9 @@ bool QemuLink::start(const QemuOptions& o) {
   close(up[1]);
   to_board_ = down[1];
   from_board_ = up[0];
-  signal(SIGPIPE, SIG_IGN);  // a dead QEMU must be an error here, not kill the bench
+  // A dead QEMU must be an error here, not kill the bench. (The previous handler is the
+  // default one; nothing to restore.)
+  (void)signal(SIGPIPE, SIG_IGN);
   pil::Frame f;
   if (!receive(f)) {
     return fail("the board did not say hello: " + error_);

@@ -1,7 +1,7 @@
 #include "bench/run.hpp"
 
-#include <charconv>
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -128,8 +128,7 @@ LoopCosts summarise_costs(const TickCosts& costs, int icount_shift) {
     }
     mean = ticks.empty() ? 0.0 : sum / static_cast<double>(ticks.size());
   };
-  summarise(costs.speed_tick, c.speed_mean, c.speed_worst, c.speed_worst_at_s,
-            c.speed_worst_state);
+  summarise(costs.speed_tick, c.speed_mean, c.speed_worst, c.speed_worst_at_s, c.speed_worst_state);
   summarise(costs.load_tick, c.load_mean, c.load_worst, c.load_worst_at_s, c.load_worst_state);
   c.speed_ticks = costs.speed_tick.size();
   c.load_ticks = costs.load_tick.size();

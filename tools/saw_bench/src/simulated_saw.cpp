@@ -6,12 +6,12 @@ namespace sim = board::sim;
 // The simulated board's wiring, in the PIL frame's bit order (board/mps2/board.hpp):
 // the plant side of the wire. A host test checks the emulated board agrees.
 constexpr hal::Polarity kWireInputPolarity[] = {
-    sim::kEmergencyStopPolarity, sim::kDriveReadyPolarity, sim::kAtLoadingPolarity,
-    sim::kAtEntryPolarity,       sim::kLogFacePolarity,    sim::kTailPolarity,
+    sim::kEmergencyStopPolarity, sim::kDriveReadyPolarity,  sim::kAtLoadingPolarity,
+    sim::kAtEntryPolarity,       sim::kLogFacePolarity,     sim::kTailPolarity,
     sim::kForwardLimitPolarity,  sim::kReverseLimitPolarity};
-constexpr hal::Polarity kWireOutputPolarity[] = {
-    sim::kDriveForwardPolarity, sim::kDriveReversePolarity, sim::kComputerSelectPolarity,
-    sim::kAlarmPolarity};
+constexpr hal::Polarity kWireOutputPolarity[] = {sim::kDriveForwardPolarity,
+                                                 sim::kDriveReversePolarity,
+                                                 sim::kComputerSelectPolarity, sim::kAlarmPolarity};
 }  // namespace
 
 firmware::Scaling sim_scaling() {
@@ -38,7 +38,9 @@ std::uint32_t SimulatedSaw::latched_faults() const {
   return target_.qemu ? last_outputs_.faults : firmware_->status().faults;
 }
 
-void SimulatedSaw::on_pil_tick(void* self) { static_cast<SimulatedSaw*>(self)->pil_tick(); }
+void SimulatedSaw::on_pil_tick(void* self) {
+  static_cast<SimulatedSaw*>(self)->pil_tick();
+}
 
 // One lockstep tick: the pins as the firmware would read them now, the operator port's
 // waiting bytes, and back the outputs, as the image's interrupt left them.
@@ -52,18 +54,17 @@ void SimulatedSaw::pil_tick() {
   in.saw_current_counts = b.saw_current().read().value;
   in.tachometer_counts = b.tachometer().read().value;
   in.armature_current_counts = b.armature_current().read().value;
-  hal::DigitalInput* const inputs[] = {&b.emergency_stop(), &b.drive_ready(), &b.at_loading(),
-                                       &b.at_entry(),       &b.log_face_at_blade(),
-                                       &b.tail_at_blade(),  &b.forward_limit(),
-                                       &b.reverse_limit()};
+  hal::DigitalInput* const inputs[] = {
+      &b.emergency_stop(),    &b.drive_ready(),   &b.at_loading(),    &b.at_entry(),
+      &b.log_face_at_blade(), &b.tail_at_blade(), &b.forward_limit(), &b.reverse_limit()};
   for (unsigned i = 0; i < 8U; ++i) {
-    const hal::Level level =
-        hal::to_level(inputs[i]->state().value, kWireInputPolarity[i]);
+    const hal::Level level = hal::to_level(inputs[i]->state().value, kWireInputPolarity[i]);
     if (level == hal::Level::high) {
       in.input_levels = static_cast<std::uint8_t>(in.input_levels | (1U << i));
     }
   }
-  in.link_length = static_cast<std::uint8_t>(b.operator_link().read(in.link, pil::kLinkBytesPerTick));
+  in.link_length =
+      static_cast<std::uint8_t>(b.operator_link().read(in.link, pil::kLinkBytesPerTick));
   pil::OutputsPayload out;
   if (!link_.exchange(in, out)) {
     link_error_ = link_.error();
@@ -75,9 +76,9 @@ void SimulatedSaw::pil_tick() {
   hal::DigitalOutput* const outputs[] = {&b.drive_forward(), &b.drive_reverse(),
                                          &b.computer_select(), &b.alarm()};
   for (unsigned i = 0; i < 4U; ++i) {
-    const bool high = ((out.output_levels >> i) & 1U) != 0U;
-    outputs[i]->set_state(hal::to_state(high ? hal::Level::high : hal::Level::low,
-                                        kWireOutputPolarity[i]));
+    const bool high = ((static_cast<unsigned>(out.output_levels) >> i) & 1U) != 0U;
+    outputs[i]->set_state(
+        hal::to_state(high ? hal::Level::high : hal::Level::low, kWireOutputPolarity[i]));
   }
   b.operator_link().write(out.link, out.link_length);
   const auto tick = static_cast<std::uint32_t>(costs_.speed_tick.size() + 1U);

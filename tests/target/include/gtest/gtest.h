@@ -65,8 +65,8 @@ AssertionResult compare(const A& a, const B& b, const char* a_text, const char* 
   if (c(a, b)) {
     return {true, {}};
   }
-  return {false, std::string("expected ") + a_text + " " + op + " " + b_text + ", got " +
-                     print(a) + " vs " + print(b)};
+  return {false, std::string("expected ") + a_text + " " + op + " " + b_text + ", got " + print(a) +
+                     " vs " + print(b)};
 }
 
 template <typename T>
@@ -186,63 +186,61 @@ int run_all_tests();
 
 #define SAW_GTEST_CLASS_(suite, name) suite##_##name##_Test
 
-#define TEST(suite, name)                                                                 \
-  class SAW_GTEST_CLASS_(suite, name) final : public ::testing::Test {                    \
-   public:                                                                                \
-    void TestBody() override;                                                             \
-  };                                                                                      \
-  [[maybe_unused]] static const bool suite##_##name##_registered =                       \
-      ::testing::internal::register_test(#suite, #name, []() -> ::testing::Test* {       \
-        return new SAW_GTEST_CLASS_(suite, name)();                                       \
-      });                                                                                 \
+#define TEST(suite, name)                                                          \
+  class SAW_GTEST_CLASS_(suite, name) final : public ::testing::Test {             \
+   public:                                                                         \
+    void TestBody() override;                                                      \
+  };                                                                               \
+  [[maybe_unused]] static const bool suite##_##name##_registered =                 \
+      ::testing::internal::register_test(#suite, #name, []() -> ::testing::Test* { \
+        return new SAW_GTEST_CLASS_(suite, name)();                                \
+      });                                                                          \
   void SAW_GTEST_CLASS_(suite, name)::TestBody()
 
 #define TYPED_TEST_SUITE(suite, types) using suite##_Types_ = types
 
-#define TYPED_TEST(suite, name)                                                           \
-  template <typename gtest_TypeParam_>                                                    \
-  class SAW_GTEST_CLASS_(suite, name) final : public suite<gtest_TypeParam_> {            \
-   public:                                                                                \
-    using TypeParam = gtest_TypeParam_;                                                   \
-    void TestBody() override;                                                             \
-  };                                                                                      \
-  [[maybe_unused]] static const bool suite##_##name##_registered =                       \
-      ::testing::internal::register_typed<SAW_GTEST_CLASS_(suite, name)>(#suite, #name,   \
-                                                                          suite##_Types_{}); \
-  template <typename gtest_TypeParam_>                                                    \
+#define TYPED_TEST(suite, name)                                                             \
+  template <typename gtest_TypeParam_>                                                      \
+  class SAW_GTEST_CLASS_(suite, name) final : public suite<gtest_TypeParam_> {              \
+   public:                                                                                  \
+    using TypeParam = gtest_TypeParam_;                                                     \
+    void TestBody() override;                                                               \
+  };                                                                                        \
+  [[maybe_unused]] static const bool suite##_##name##_registered =                          \
+      ::testing::internal::register_typed<SAW_GTEST_CLASS_(suite, name)>(#suite, #name,     \
+                                                                         suite##_Types_{}); \
+  template <typename gtest_TypeParam_>                                                      \
   void SAW_GTEST_CLASS_(suite, name)<gtest_TypeParam_>::TestBody()
 
-#define TEST_P(suite, name)                                                               \
-  class SAW_GTEST_CLASS_(suite, name) final : public suite {                              \
-   public:                                                                                \
-    void TestBody() override;                                                             \
-  };                                                                                      \
-  [[maybe_unused]] static const bool suite##_##name##_registered =                       \
-      ::testing::internal::register_parameterised<suite, SAW_GTEST_CLASS_(suite, name)>(  \
-          #name);                                                                         \
+#define TEST_P(suite, name)                                                                     \
+  class SAW_GTEST_CLASS_(suite, name) final : public suite {                                    \
+   public:                                                                                      \
+    void TestBody() override;                                                                   \
+  };                                                                                            \
+  [[maybe_unused]] static const bool suite##_##name##_registered =                              \
+      ::testing::internal::register_parameterised<suite, SAW_GTEST_CLASS_(suite, name)>(#name); \
   void SAW_GTEST_CLASS_(suite, name)::TestBody()
 
-#define INSTANTIATE_TEST_SUITE_P(prefix, suite, values)                                   \
-  [[maybe_unused]] static const bool prefix##_##suite##_instantiated =                   \
+#define INSTANTIATE_TEST_SUITE_P(prefix, suite, values)                \
+  [[maybe_unused]] static const bool prefix##_##suite##_instantiated = \
       ::testing::internal::instantiate<suite>(#prefix "/" #suite, values)
 
-#define SAW_GTEST_CHECK_(result_expr, fatal, on_fail)                                     \
-  if (const ::testing::internal::AssertionResult gtest_r_ = (result_expr); gtest_r_) {    \
-  } else                                                                                  \
-    on_fail ::testing::internal::Reporter(__FILE__, __LINE__, gtest_r_.message, fatal) =  \
+#define SAW_GTEST_CHECK_(result_expr, fatal, on_fail)                                    \
+  if (const ::testing::internal::AssertionResult gtest_r_ = (result_expr); gtest_r_) {   \
+  } else                                                                                 \
+    on_fail ::testing::internal::Reporter(__FILE__, __LINE__, gtest_r_.message, fatal) = \
         ::testing::Message()
 
-#define SAW_GTEST_CMP_(a, b, op, fatal, on_fail)                                          \
-  SAW_GTEST_CHECK_(::testing::internal::compare((a), (b), #a, #b, #op,                    \
-                                                [](const auto& x, const auto& y) {         \
-                                                  return x op y;                          \
-                                                }),                                       \
-                   fatal, on_fail)
+#define SAW_GTEST_CMP_(a, b, op, fatal, on_fail)                                         \
+  SAW_GTEST_CHECK_(                                                                      \
+      ::testing::internal::compare((a), (b), #a, #b, #op,                                \
+                                   [](const auto& x, const auto& y) { return x op y; }), \
+      fatal, on_fail)
 
-#define SAW_GTEST_BOOL_(c, expected, fatal, on_fail)                                      \
-  SAW_GTEST_CHECK_((::testing::internal::AssertionResult{                                 \
-                       static_cast<bool>(c) == (expected),                                \
-                       std::string("expected ") + #c + " to be " + #expected}),           \
+#define SAW_GTEST_BOOL_(c, expected, fatal, on_fail)                            \
+  SAW_GTEST_CHECK_((::testing::internal::AssertionResult{                       \
+                       static_cast<bool>(c) == (expected),                      \
+                       std::string("expected ") + #c + " to be " + #expected}), \
                    fatal, on_fail)
 
 #define EXPECT_EQ(a, b) SAW_GTEST_CMP_(a, b, ==, false, )
@@ -253,20 +251,20 @@ int run_all_tests();
 #define EXPECT_GE(a, b) SAW_GTEST_CMP_(a, b, >=, false, )
 #define EXPECT_TRUE(c) SAW_GTEST_BOOL_(c, true, false, )
 #define EXPECT_FALSE(c) SAW_GTEST_BOOL_(c, false, false, )
-#define EXPECT_NEAR(a, b, t)                                                              \
+#define EXPECT_NEAR(a, b, t) \
   SAW_GTEST_CHECK_(::testing::internal::near<double>((a), (b), (t), #a, #b), false, )
-#define EXPECT_FLOAT_EQ(a, b)                                                             \
+#define EXPECT_FLOAT_EQ(a, b) \
   SAW_GTEST_CHECK_(::testing::internal::ulp_equal<float>((a), (b), #a, #b), false, )
-#define EXPECT_DOUBLE_EQ(a, b)                                                            \
+#define EXPECT_DOUBLE_EQ(a, b) \
   SAW_GTEST_CHECK_(::testing::internal::ulp_equal<double>((a), (b), #a, #b), false, )
 
-#define ASSERT_EQ(a, b) SAW_GTEST_CMP_(a, b, ==, true, return)
-#define ASSERT_NE(a, b) SAW_GTEST_CMP_(a, b, !=, true, return)
-#define ASSERT_LT(a, b) SAW_GTEST_CMP_(a, b, <, true, return)
-#define ASSERT_LE(a, b) SAW_GTEST_CMP_(a, b, <=, true, return)
-#define ASSERT_GT(a, b) SAW_GTEST_CMP_(a, b, >, true, return)
-#define ASSERT_GE(a, b) SAW_GTEST_CMP_(a, b, >=, true, return)
-#define ASSERT_TRUE(c) SAW_GTEST_BOOL_(c, true, true, return)
-#define ASSERT_FALSE(c) SAW_GTEST_BOOL_(c, false, true, return)
-#define ASSERT_NEAR(a, b, t)                                                              \
-  SAW_GTEST_CHECK_(::testing::internal::near<double>((a), (b), (t), #a, #b), true, return)
+#define ASSERT_EQ(a, b) SAW_GTEST_CMP_(a, b, ==, true, return )
+#define ASSERT_NE(a, b) SAW_GTEST_CMP_(a, b, !=, true, return )
+#define ASSERT_LT(a, b) SAW_GTEST_CMP_(a, b, <, true, return )
+#define ASSERT_LE(a, b) SAW_GTEST_CMP_(a, b, <=, true, return )
+#define ASSERT_GT(a, b) SAW_GTEST_CMP_(a, b, >, true, return )
+#define ASSERT_GE(a, b) SAW_GTEST_CMP_(a, b, >=, true, return )
+#define ASSERT_TRUE(c) SAW_GTEST_BOOL_(c, true, true, return )
+#define ASSERT_FALSE(c) SAW_GTEST_BOOL_(c, false, true, return )
+#define ASSERT_NEAR(a, b, t) \
+  SAW_GTEST_CHECK_(::testing::internal::near<double>((a), (b), (t), #a, #b), true, return )

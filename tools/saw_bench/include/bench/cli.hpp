@@ -25,8 +25,8 @@ struct Options {
   std::vector<Controller> controllers;  // one for a single run; any for a population
   std::string out_dir;
   std::string target = "host";  // host, or qemu (single runs)
-  std::string image;             // qemu: the PIL image; empty for the default
-  int icount_shift = 6;          // qemu: -icount shift
+  std::string image;            // qemu: the PIL image; empty for the default
+  int icount_shift = 6;         // qemu: -icount shift
   bool plot = true;
   // Extra operator-link lines from --set name=value, sent after the controller's own.
   std::vector<std::string> settings;

@@ -15,9 +15,9 @@
 namespace bench {
 
 struct QemuOptions {
-  std::string image;          // the saw-mps2-pil.elf
-  int icount_shift = 6;       // 2^shift ns of virtual time per instruction
-  int timeout_s = 900;        // QEMU runs under `timeout` for at most this
+  std::string image;     // the saw-mps2-pil.elf
+  int icount_shift = 6;  // 2^shift ns of virtual time per instruction
+  int timeout_s = 900;   // QEMU runs under `timeout` for at most this
   int reply_timeout_ms = 10000;
 };
 
@@ -39,8 +39,7 @@ class QemuLink {
   // Starts QEMU and waits for the board's hello; false (see error()) if it does not come.
   bool start(const QemuOptions& options);
   // One tick: sends the sensor values, returns the board's answer. False ends the link.
-  bool exchange(const board::mps2::pil::TickPayload& in,
-                board::mps2::pil::OutputsPayload& out);
+  bool exchange(const board::mps2::pil::TickPayload& in, board::mps2::pil::OutputsPayload& out);
   // For the link's own tests: raw bytes in place of the next frame.
   bool send_raw(const std::uint8_t* bytes, std::size_t size);
   // The next frame from the board, whatever its type.

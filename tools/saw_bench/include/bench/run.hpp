@@ -57,8 +57,8 @@ struct RunResult {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   std::vector<TraceRow> trace;
-  LoopCosts costs;         // qemu target only
-  TickCosts tick_costs;    // qemu target only: every tick's cost, for costs.csv
+  LoopCosts costs;       // qemu target only
+  TickCosts tick_costs;  // qemu target only: every tick's cost, for costs.csv
 };
 
 // `settings` are extra operator-link lines (e.g. "SET control_weight 0.2"), sent after the

@@ -36,7 +36,9 @@ void nvic_set_priority(unsigned irq, std::uint8_t priority);
 // Free-running 24-bit SysTick on the processor clock. Under QEMU with -icount it
 // advances in proportion to executed instructions, which is how the loops are costed.
 void systick_start_free_running();
-inline std::uint32_t systick_now() { return read32(kSysTickCvr); }
+inline std::uint32_t systick_now() {
+  return read32(kSysTickCvr);
+}
 // Counts elapsed between two readings of the down-counter (one wrap at most).
 constexpr std::uint32_t systick_elapsed(std::uint32_t earlier, std::uint32_t later) {
   return (earlier - later) & kSysTickMask;
@@ -44,7 +46,11 @@ constexpr std::uint32_t systick_elapsed(std::uint32_t earlier, std::uint32_t lat
 
 [[noreturn]] void system_reset();
 
-inline void disable_interrupts() { asm volatile("cpsid i" ::: "memory"); }
-inline void enable_interrupts() { asm volatile("cpsie i" ::: "memory"); }
+inline void disable_interrupts() {
+  asm volatile("cpsid i" ::: "memory");
+}
+inline void enable_interrupts() {
+  asm volatile("cpsie i" ::: "memory");
+}
 
 }  // namespace board::cortex_m

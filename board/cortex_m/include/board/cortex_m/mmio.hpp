@@ -15,8 +15,12 @@ inline volatile std::uint32_t& reg32(Address address) {
   return *reinterpret_cast<volatile std::uint32_t*>(address);
 }
 
-inline std::uint32_t read32(Address address) { return reg32(address); }
-inline void write32(Address address, std::uint32_t value) { reg32(address) = value; }
+inline std::uint32_t read32(Address address) {
+  return reg32(address);
+}
+inline void write32(Address address, std::uint32_t value) {
+  reg32(address) = value;
+}
 inline void set_bits32(Address address, std::uint32_t bits) {
   reg32(address) = reg32(address) | bits;
 }

@@ -15,7 +15,8 @@ int saw_main();
 // defines this to end the QEMU run with main's result.
 [[noreturn]] void saw_after_main(int result);
 // The linker script's symbols.
-extern std::uint32_t __stack_top;  // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp)
+extern std::uint32_t
+    __stack_top;  // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp)
 }
 
 namespace board::cortex_m {

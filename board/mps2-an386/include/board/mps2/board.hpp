@@ -20,12 +20,12 @@ namespace board::mps2 {
 inline constexpr std::uint32_t kSystemClockHz = 25'000'000;
 
 // Peripherals (ARM AN386, as QEMU 7.2 models them).
-inline constexpr std::uintptr_t kTimer0Base = 0x40000000;  // the 5 ms loop
-inline constexpr std::uintptr_t kTimer1Base = 0x40001000;  // the 40 ms loop
+inline constexpr std::uintptr_t kTimer0Base = 0x40000000;     // the 5 ms loop
+inline constexpr std::uintptr_t kTimer1Base = 0x40001000;     // the 40 ms loop
 inline constexpr std::uintptr_t kDualTimerBase = 0x40002000;  // free-running clock
-inline constexpr std::uintptr_t kUart0Base = 0x40004000;   // operator link
-inline constexpr std::uintptr_t kUart1Base = 0x40005000;   // bench link (PIL)
-inline constexpr std::uintptr_t kWatchdogBase = 0x40008000;  // its interrupt is the NMI
+inline constexpr std::uintptr_t kUart0Base = 0x40004000;      // operator link
+inline constexpr std::uintptr_t kUart1Base = 0x40005000;      // bench link (PIL)
+inline constexpr std::uintptr_t kWatchdogBase = 0x40008000;   // its interrupt is the NMI
 
 inline constexpr unsigned kUart0RxIrq = 0;
 inline constexpr unsigned kUart0TxIrq = 1;
@@ -56,7 +56,9 @@ static_assert(timer_reload(kSpeedLoopPeriod) == 124'999U, "5 ms is 125 000 clock
 // UARTs. BAUDDIV = clock / baud, at least 16 (below that QEMU's TXFULL sticks).
 inline constexpr std::uint32_t kOperatorLinkBaud = 115200;
 inline constexpr std::uint32_t kBenchLinkBaud = 115200;
-constexpr std::uint32_t baud_divider(std::uint32_t baud) { return kSystemClockHz / baud; }
+constexpr std::uint32_t baud_divider(std::uint32_t baud) {
+  return kSystemClockHz / baud;
+}
 static_assert(baud_divider(kOperatorLinkBaud) >= 16U, "CMSDK UART needs BAUDDIV >= 16");
 inline constexpr std::size_t kOperatorRxRingBytes = 256;
 inline constexpr std::size_t kOperatorTxRingBytes = 1024;
@@ -83,10 +85,10 @@ constexpr hal::AnalogScaling bipolar(float full_scale) {
   const float per_count = full_scale / kBipolarZeroCounts;
   return {-kBipolarZeroCounts * per_count, per_count, kConverterMaxCounts};
 }
-inline constexpr hal::AnalogScaling kSawCurrentScaling = unipolar(80.0F);        // A
-inline constexpr hal::AnalogScaling kTachometerScaling = bipolar(2000.0F);       // rpm
-inline constexpr hal::AnalogScaling kArmatureCurrentScaling = bipolar(100.0F);   // A
-inline constexpr hal::AnalogScaling kDriveReferenceScaling = bipolar(100.0F);    // A
+inline constexpr hal::AnalogScaling kSawCurrentScaling = unipolar(80.0F);       // A
+inline constexpr hal::AnalogScaling kTachometerScaling = bipolar(2000.0F);      // rpm
+inline constexpr hal::AnalogScaling kArmatureCurrentScaling = bipolar(100.0F);  // A
+inline constexpr hal::AnalogScaling kDriveReferenceScaling = bipolar(100.0F);   // A
 
 // Pin polarity, in the order of the PIL frame's bit masks (pil_frame.hpp).
 inline constexpr hal::Polarity kOutputPolarity[] = {

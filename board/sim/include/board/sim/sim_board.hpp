@@ -48,6 +48,14 @@ class SimBoard {
 
   // Moves time on by a whole number of plant steps.
   void advance(hal::Duration duration);
+  // The CPU stops for `duration` (a flash erase on a single-bank part): time passes,
+  // no handler runs, and each timer's missed periods become one pending interrupt. The
+  // plant is not stepped (for a carriage at rest).
+  void stall(hal::Duration duration) {
+    clock_.advance(duration);
+    speed_timer_.collapse_missed(clock_.current());
+    load_timer_.collapse_missed(clock_.current());
+  }
   // An MCU reset as the plant sees it: every output pin back to its reset level and the
   // DAC to 0 counts. The plant, and the parameter store, keep their state.
   void reset_outputs();

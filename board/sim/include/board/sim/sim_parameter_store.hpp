@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 #include "board/sim/board.hpp"
@@ -32,6 +33,9 @@ class SimParameterStore final : public hal::ParameterStore {
   std::array<std::uint8_t, kBytes>& image() { return image_; }  // for corruption tests
   std::uint64_t bytes_programmed() const { return programmed_; }
   std::uint64_t sectors_erased() const { return erased_; }
+  // Called at each sector erase, before it: a single-bank flash stalls the CPU for the
+  // erase, so a test can make time pass here with nothing else running.
+  void on_erase(std::function<void()> hook) { erase_hook_ = std::move(hook); }
 
  private:
   std::size_t do_sector_size() const override { return kParameterSectorBytes; }
@@ -48,6 +52,7 @@ class SimParameterStore final : public hal::ParameterStore {
   bool powered_ = true;
   std::uint64_t programmed_ = 0;
   std::uint64_t erased_ = 0;
+  std::function<void()> erase_hook_;
 };
 
 }  // namespace board::sim

@@ -51,6 +51,13 @@ class SimTimer final : public hal::PeriodicTimer {
     --depth_;
   }
   std::uint64_t fired() const { return fired_; }
+  // After the CPU stood still until `now`: the periods it missed collapse into one
+  // pending interrupt, as a hardware timer's flag does, and the phase is kept.
+  void collapse_missed(hal::Instant now) {
+    if (running_ && next_ <= now) {
+      next_ = next_ + period_ * ((now - next_) / period_);
+    }
+  }
   bool in_handler() const { return depth_ > 0; }
 
  private:

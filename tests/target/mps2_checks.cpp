@@ -1,4 +1,5 @@
-// See mps2_checks.hpp. Only in the check images.
+// The timer-driven image's self-checks (board/mps2-an386/src/mps2_checks.hpp): only in the
+// check images, which are target tests.
 #include "mps2_checks.hpp"
 
 #if SAW_MPS2_CHECK != 0
@@ -48,11 +49,11 @@ Interval load_fires;
 void report(const char* what, const Interval& i) {
   char line[160];
   const std::uint64_t n = i.count > 1U ? i.count - 1U : 1U;
-  std::snprintf(line, sizeof line, "%s: %lu periods, min %lu us, mean %lu us, max %lu us\n", what,
-                static_cast<unsigned long>(i.count - 1U),
-                static_cast<unsigned long>(i.min / kTicksPerUs),
-                static_cast<unsigned long>(i.sum / n / kTicksPerUs),
-                static_cast<unsigned long>(i.max / kTicksPerUs));
+  (void)std::snprintf(line, sizeof line, "%s: %lu periods, min %lu us, mean %lu us, max %lu us\n",
+                      what, static_cast<unsigned long>(i.count - 1U),
+                      static_cast<unsigned long>(i.min / kTicksPerUs),
+                      static_cast<unsigned long>(i.sum / n / kTicksPerUs),
+                      static_cast<unsigned long>(i.max / kTicksPerUs));
   cortex_m::semihosting::write(line);
 }
 
@@ -94,10 +95,11 @@ void at_boot(pil::ResetCause cause, const PinImage& pins) {
   // their reset levels (drive off, backup selected) before the firmware starts.
   char line[160];
   const bool recorded = hang.marker == kHangMarker;
-  std::snprintf(line, sizeof line,
-                "after reset: cause %s, watchdog interrupt %lu us after the hang, outputs 0x%x\n",
-                name(cause), static_cast<unsigned long>(hang.nmi_after_us),
-                static_cast<unsigned>(pins.output_levels));
+  (void)std::snprintf(
+      line, sizeof line,
+      "after reset: cause %s, watchdog interrupt %lu us after the hang, outputs 0x%x\n",
+      name(cause), static_cast<unsigned long>(hang.nmi_after_us),
+      static_cast<unsigned>(pins.output_levels));
   cortex_m::semihosting::write(line);
   const bool ok = cause == pil::ResetCause::watchdog && recorded &&
                   hang.nmi_after_us <= kWatchdogBudgetUs && pins.output_levels == 0U &&
