@@ -1,9 +1,13 @@
 # The production board, STM32F407 at 168 MHz. On the host: only the chip-independent
-# logic (clock, baud, timer and watchdog arithmetic, the flash store's sector mapping,
-# ADC timing) for tests/board_stm32f407. Cross-compiled: the register-level drivers and
-# the image saw-stm32f407 (.elf, .bin, .map, and split .bin files for st-flash).
-add_library(stm32f407_logic STATIC src/board_checks.cpp)
-target_include_directories(stm32f407_logic PUBLIC include)
+# logic (clock, baud, timer and watchdog arithmetic, the flash store's sector mapping and
+# word merge, ADC timing and register packing, the register map, the boot line) for
+# tests/board_stm32f407. Cross-compiled: the register-level drivers and the image
+# saw-stm32f407 (.elf, .bin, .map, and split .bin files for st-flash).
+add_library(stm32f407_logic STATIC src/board_checks.cpp src/boot_report.cpp)
+# registers.hpp names its addresses with board/cortex_m's mmio.hpp (a header only), on
+# the host too.
+target_include_directories(stm32f407_logic PUBLIC include
+                           ${CMAKE_CURRENT_SOURCE_DIR}/../cortex_m/include)
 target_link_libraries(stm32f407_logic PUBLIC hal)
 saw_firmware_library(stm32f407_logic)
 
@@ -27,6 +31,9 @@ saw_firmware_library(stm32f407)
 set(script ${CMAKE_CURRENT_SOURCE_DIR}/stm32f407.ld)
 saw_add_image(saw-stm32f407 LINKER_SCRIPT ${script}
   SOURCES src/main.cpp src/vectors.cpp LIBS firmware stm32f407)
+# Every input section must be placed by the script: one it does not name fails the link
+# instead of landing wherever the linker puts orphans (the parameter sectors included).
+target_link_options(saw-stm32f407 PRIVATE -Wl,--orphan-handling=error)
 
 # saw-stm32f407.bin spans sectors 1 and 2 as zeros (the gap between the regions), so
 # writing it overwrites the parameters. These two leave them alone (docs/targets.md).

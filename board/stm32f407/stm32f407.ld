@@ -34,9 +34,41 @@ SECTIONS
   {
     KEEP(*(.vectors))
   } > BOOT
+
+  /* The image links with --orphan-handling=error, so every input section is named here
+     or in sections.ld. The linker's own stubs (ARM/Thumb interworking, VFP11 erratum,
+     BX veneers) and the IFUNC tables are empty on a Thumb-2 M4 without ifuncs; should
+     one ever fill, it goes first in FLASH, which __flash_used counts. */
+  .stubs : ALIGN(4)
+  {
+    *(.glue_7) *(.glue_7t) *(.vfp11_veneer) *(.v4_bx)
+    *(.iplt) *(.igot.plt) *(.rel.iplt)
+  } > FLASH
 }
 
 INCLUDE sections.ld
+
+/* Not loaded: the toolchain's notes and the debug information (newlib's, and the
+   image's own in a build with -g). */
+SECTIONS
+{
+  .comment 0 : { *(.comment) }
+  .ARM.attributes 0 : { KEEP(*(.ARM.attributes)) }
+  .debug_aranges 0 : { *(.debug_aranges) }
+  .debug_info 0 : { *(.debug_info) }
+  .debug_abbrev 0 : { *(.debug_abbrev) }
+  .debug_line 0 : { *(.debug_line) }
+  .debug_line_str 0 : { *(.debug_line_str) }
+  .debug_frame 0 : { *(.debug_frame) }
+  .debug_str 0 : { *(.debug_str) }
+  .debug_str_offsets 0 : { *(.debug_str_offsets) }
+  .debug_loc 0 : { *(.debug_loc) }
+  .debug_loclists 0 : { *(.debug_loclists) }
+  .debug_ranges 0 : { *(.debug_ranges) }
+  .debug_rnglists 0 : { *(.debug_rnglists) }
+  .debug_addr 0 : { *(.debug_addr) }
+  .debug_macro 0 : { *(.debug_macro) }
+}
 
 __flash_used = SIZEOF(.boot) + (__data_load + (__data_end - __data_start) - ORIGIN(FLASH));
 __ram_used = __stack_top - ORIGIN(RAM);

@@ -10,11 +10,11 @@ namespace {
 namespace f4 = board::stm32f407;
 namespace sim = board::sim;
 
-TEST(Stm32f407Board, NoPinUsedTwice) {
-  EXPECT_TRUE(f4::pins_distinct(f4::kUsedPins));
-  EXPECT_EQ(sizeof(f4::kUsedPins) / sizeof(f4::kUsedPins[0]), 20U);
+TEST(Stm32f407Board, PinNumbersExistOnAPort) {
+  // (That no pin is used twice is a static_assert in board.hpp.)
   for (const f4::Pin& p : f4::kUsedPins) {
     EXPECT_LT(p.number, 16U);
+    EXPECT_LE(static_cast<int>(p.port), static_cast<int>(f4::Port::e));  // LQFP100: A..E
   }
 }
 
@@ -75,6 +75,15 @@ TEST(Stm32f407Board, ScalingMatchesTheSimulatedBoard) {
   EXPECT_FLOAT_EQ(f4::kTachometerInput.scaling.to_physical(2048), 0.0F);
   EXPECT_FLOAT_EQ(f4::kArmatureCurrentInput.scaling.to_physical(0), -100.0F);
   EXPECT_EQ(f4::kDriveReferenceOutput.scaling.to_counts(0.0F), 2048U);
+}
+
+TEST(Stm32f407Board, DacBufferRangeIsAbout88Amps) {
+  // DS8626: the buffered output is linear from 0.2 V to VDDA - 0.2 V.
+  EXPECT_EQ(f4::kDacLinearMinCounts, 248U);
+  EXPECT_EQ(f4::kDacLinearMaxCounts, 3847U);
+  const hal::AnalogScaling& s = f4::kDriveReferenceOutput.scaling;
+  EXPECT_NEAR(static_cast<double>(s.to_physical(f4::kDacLinearMinCounts)), -87.89, 0.01);
+  EXPECT_NEAR(static_cast<double>(s.to_physical(f4::kDacLinearMaxCounts)), 87.84, 0.01);
 }
 
 }  // namespace

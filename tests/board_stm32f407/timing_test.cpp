@@ -1,8 +1,6 @@
-// Baud rate, loop timer, ADC timing and watchdog arithmetic of the STM32F407 board.
+// Baud rate, loop timer, ADC timing and watchdog arithmetic of the STM32F407 board, on
+// literal RM0090 and DS8626 values, and the settings each function refuses.
 #include <gtest/gtest.h>
-
-#include <cmath>
-#include <cstdlib>
 
 #include "board/stm32f407/board.hpp"
 #include "board/stm32f407/clock_math.hpp"
@@ -11,38 +9,45 @@ namespace {
 
 using namespace board::stm32f407;  // NOLINT(google-build-using-namespace)
 
-TEST(Stm32f407Usart, Brr115200At42MhzWithinOnePercent) {
+TEST(Stm32f407Usart, Brr115200At42Mhz) {
   const hal::Result<BaudSetting> b = usart_baud(42000000U, 115200U);
   ASSERT_TRUE(b.ok());
   EXPECT_EQ(b.value.brr, 365U);  // USARTDIV 22.8125: mantissa 22, fraction 13
   EXPECT_EQ(b.value.brr >> 4U, 22U);
   EXPECT_EQ(b.value.brr & 0xFU, 13U);
-  const double error = (42e6 / b.value.brr - 115200.0) / 115200.0;
-  EXPECT_LT(std::abs(error), 0.01);
-  EXPECT_LT(std::abs(b.value.error_ppm), 10000);
-  EXPECT_EQ(b.value.brr, kLinkBaud.value.brr);  // what the driver programs
+  EXPECT_EQ(b.value.actual_baud, 115068U);
+  EXPECT_EQ(b.value.error_ppm, -1145);
+}
+
+TEST(Stm32f407Usart, Brr115200OnTheHsiFallback) {
+  // After a clock-tree failure APB1 runs at the HSI's 16 MHz (clock_tree.hpp).
+  const hal::Result<BaudSetting> b = usart_baud(16000000U, 115200U);
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(b.value.brr, 139U);  // USARTDIV 8.6875
+  EXPECT_EQ(b.value.actual_baud, 115108U);
+  EXPECT_EQ(b.value.error_ppm, -798);
+  EXPECT_EQ(kLinkBaudOnHsi.value.brr, 139U);
 }
 
 TEST(Stm32f407Usart, ImpossibleRatesRefused) {
   EXPECT_FALSE(usart_baud(42000000U, 0U).ok());
   EXPECT_FALSE(usart_baud(42000000U, 3000000U).ok());  // divisor below 16
+  EXPECT_TRUE(usart_baud(42000000U, 2625000U).ok());   // divisor exactly 16
   EXPECT_FALSE(usart_baud(42000000U, 300U).ok());      // mantissa beyond 12 bits
 }
 
-TEST(Stm32f407Timer, SpeedLoopIsExactly5Ms) {
-  const hal::Result<TimerSetting> t =
-      periodic_timer(kApb1TimerHz, kLoopTimerTickHz, kSpeedLoopPeriod.count_us(), 32U);
-  ASSERT_TRUE(t.ok());
-  EXPECT_EQ(t.value.psc, 83U);    // 84 MHz / 84 = 1 MHz
-  EXPECT_EQ(t.value.arr, 4999U);  // 5000 ticks
-  EXPECT_EQ(timer_period_ns(kApb1TimerHz, t.value), 5000000U);
-}
-
-TEST(Stm32f407Timer, LoadLoopIsEveryEighthTick) {
-  EXPECT_EQ(kLoadLoopPeriod, kLoadLoopDivider * kSpeedLoopPeriod);
-  EXPECT_EQ(kLoadLoopDivider, 8U);
-  EXPECT_LT(kLoadLoopPriority, 0x100U);
-  EXPECT_GT(kLoadLoopPriority, kSpeedLoopPriority);  // a larger number is preempted
+TEST(Stm32f407Timer, PeriodsOnTheApb1TimerClock) {
+  // 84 MHz: a 10 kHz tick is PSC 8399; 5 ms is then 50 ticks.
+  const hal::Result<TimerSetting> coarse = periodic_timer(84000000U, 10000U, 5000, 16U);
+  ASSERT_TRUE(coarse.ok());
+  EXPECT_EQ(coarse.value.psc, 8399U);
+  EXPECT_EQ(coarse.value.arr, 49U);
+  EXPECT_EQ(timer_period_ns(84000000U, coarse.value), 5000000U);
+  // 40 ms at 1 MHz still fits a 16-bit counter.
+  const hal::Result<TimerSetting> load = periodic_timer(84000000U, 1000000U, 40000, 16U);
+  ASSERT_TRUE(load.ok());
+  EXPECT_EQ(load.value.arr, 39999U);
+  EXPECT_EQ(timer_period_ns(84000000U, {0U, 83U}), 1000U);
 }
 
 TEST(Stm32f407Timer, InexactOrTooLongPeriodsRefused) {
@@ -52,51 +57,73 @@ TEST(Stm32f407Timer, InexactOrTooLongPeriodsRefused) {
   EXPECT_FALSE(periodic_timer(kApb1TimerHz, kLoopTimerTickHz, 70000, 16U).ok());  // > 2^16 ticks
   EXPECT_TRUE(periodic_timer(kApb1TimerHz, kLoopTimerTickHz, 65536, 16U).ok());
   EXPECT_FALSE(periodic_timer(kApb1TimerHz, kLoopTimerTickHz, 0, 32U).ok());
+  EXPECT_FALSE(periodic_timer(kApb1TimerHz, 0U, 5000, 32U).ok());
+  EXPECT_FALSE(periodic_timer(kApb1TimerHz, 1000U, 5000, 32U).ok());  // PSC beyond 16 bits
 }
 
-TEST(Stm32f407Adc, SampleTimeSettlesTheSource) {
-  ASSERT_TRUE(kAdcSample.ok());
-  const std::uint32_t cycles = kAdcSampleCycles[kAdcSample.value];
-  const double sample_s = cycles / static_cast<double>(kAdcHz);
-  // (10 k + 6 k) x 7 pF x ln(2^14) = 1.09 us.
-  const double needed_s = (10000.0 + 6000.0) * 7e-12 * 9.704;
-  EXPECT_GE(sample_s, needed_s);
-  // ... and the next shorter time would not.
-  ASSERT_GT(kAdcSample.value, 0U);
-  EXPECT_LT(kAdcSampleCycles[kAdcSample.value - 1U] / static_cast<double>(kAdcHz), needed_s);
-  EXPECT_EQ(cycles, 28U);
-  EXPECT_EQ(kAdcHz, 21000000U);
-  // Three conversions well inside the lead before the tick.
-  EXPECT_LT(adc_sequence_ns(kAdcHz, kAdcSample.value, 3U), kAdcLeadUs * 1000U);
-  EXPECT_FALSE(adc_sample_code(kAdcHz, 10000000U).ok());  // 10 MOhm cannot be sampled
+TEST(Stm32f407Timer, PrioritiesNestInTheImplementedBits) {
+  // The F407 implements the upper four priority bits; lower preempts.
+  const std::uint8_t chain[] = {kClockWrapPriority, kLinkPriority, kSpeedLoopPriority,
+                                kLoadLoopPriority};
+  for (std::size_t i = 0; i < sizeof(chain); ++i) {
+    EXPECT_EQ(chain[i] & 0x0FU, 0U) << i;
+    if (i > 0U) {
+      EXPECT_GT(chain[i], chain[i - 1U]) << i;
+    }
+  }
+}
+
+TEST(Stm32f407Adc, SampleTimeForTheSource) {
+  // (10 k + 6 k) x 7 pF x ln(2^14) = 1.087 us; at 21 MHz 15 cycles (0.71 us) are too
+  // short and 28 (1.33 us) enough: code 2.
+  EXPECT_EQ(adc_settle_ps(10000U), 1086848U);
+  const hal::Result<std::uint32_t> code = adc_sample_code(21000000U, 10000U);
+  ASSERT_TRUE(code.ok());
+  EXPECT_EQ(code.value, 2U);
+  EXPECT_EQ(kAdcSampleCycles[code.value], 28U);
+  // No source resistance: the switch's 6 k alone settle in 15 cycles.
+  EXPECT_EQ(adc_sample_code(21000000U, 0U).value, 1U);
+  // Three conversions of 28 + 12 cycles at 21 MHz: 5.7 us.
+  EXPECT_EQ(adc_sequence_ns(21000000U, 2U, 3U), 5714U);
+  EXPECT_FALSE(adc_sample_code(21000000U, 10000000U).ok());  // 10 MOhm cannot be sampled
+}
+
+TEST(Stm32f407Adc, PrescalerKeepsAdcclkUnder36Mhz) {
+  EXPECT_EQ(adc_prescaler(84000000U), 4U);   // 21 MHz
+  EXPECT_EQ(adc_prescaler(72000000U), 2U);   // 36 MHz, the limit itself
+  EXPECT_EQ(adc_prescaler(168000000U), 6U);  // 28 MHz
+  EXPECT_EQ(adc_prescaler(300000000U), 0U);  // no divider is enough
 }
 
 TEST(Stm32f407Watchdog, HundredMsAtTypicalLsi) {
-  const hal::Result<WatchdogSetting> w = iwdg_setting(kWatchdogTimeout.count_us(), kLsiHz);
+  const hal::Result<WatchdogSetting> w = iwdg_setting(100000, 32000U);
   ASSERT_TRUE(w.ok());
   EXPECT_EQ(w.value.pr, 0U);  // divider 4: the finest step that reaches 100 ms
   EXPECT_EQ(w.value.reload, 799U);
-  EXPECT_EQ(iwdg_timeout_us(w.value, kLsiHz), 100000);
 }
 
 TEST(Stm32f407Watchdog, WithinTheLsiTolerance) {
-  // DS8626: the LSI is 17 to 47 kHz, so the nominal 100 ms is really 68 to 188 ms. The
-  // firmware services it every 40 ms, so even the fastest LSI leaves a late tick's room.
-  const WatchdogSetting w = iwdg_setting(kWatchdogTimeout.count_us(), kLsiHz).value;
-  const std::int64_t fastest_us = iwdg_timeout_us(w, kLsiMaxHz);
-  const std::int64_t slowest_us = iwdg_timeout_us(w, kLsiMinHz);
-  EXPECT_NEAR(static_cast<double>(fastest_us), 68085.0, 1.0);
-  EXPECT_NEAR(static_cast<double>(slowest_us), 188235.0, 1.0);
-  EXPECT_GT(fastest_us, (kLoadLoopPeriod + kSpeedLoopPeriod).count_us());
+  // DS8626: the LSI is 17 to 47 kHz, so the nominal 100 ms is really 68 to 188 ms.
+  const WatchdogSetting w{0U, 799U};
+  EXPECT_EQ(iwdg_timeout_us(w, 47000U), 68085);
+  EXPECT_EQ(iwdg_timeout_us(w, 17000U), 188235);
+  EXPECT_EQ(iwdg_timeout_us(w, 32000U), 100000);
 }
 
-TEST(Stm32f407Watchdog, EraseStretchOutlastsTheErase) {
-  const hal::Result<WatchdogSetting> w = iwdg_setting(kWatchdogEraseTimeout.count_us(), kLsiHz);
+TEST(Stm32f407Watchdog, EraseStretchAndTheLimits) {
+  const hal::Result<WatchdogSetting> w = iwdg_setting(2000000, 32000U);
   ASSERT_TRUE(w.ok());
-  EXPECT_EQ(iwdg_timeout_us(w.value, kLsiHz), 2000000);
-  EXPECT_GT(iwdg_timeout_us(w.value, kLsiMaxHz), kFlashEraseBudget.count_us());
-  EXPECT_FALSE(iwdg_setting(40000000, kLsiHz).ok());  // beyond 256 x 4096 / 32 kHz
-  EXPECT_FALSE(iwdg_setting(0, kLsiHz).ok());
+  EXPECT_EQ(w.value.pr, 2U);  // divider 16: 4000 counts
+  EXPECT_EQ(w.value.reload, 3999U);
+  EXPECT_EQ(iwdg_timeout_us(w.value, 47000U), 1361702);  // the fastest LSI: still > 1 s
+  // The longest: divider 256, 4096 counts, 32.768 s at 32 kHz.
+  const hal::Result<WatchdogSetting> longest = iwdg_setting(32768000, 32000U);
+  ASSERT_TRUE(longest.ok());
+  EXPECT_EQ(longest.value.pr, 6U);
+  EXPECT_EQ(longest.value.reload, 4095U);
+  EXPECT_FALSE(iwdg_setting(40000000, 32000U).ok());  // beyond 256 x 4096 / 32 kHz
+  EXPECT_FALSE(iwdg_setting(0, 32000U).ok());
+  EXPECT_FALSE(iwdg_setting(100000, 0U).ok());
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "board/stm32f407/analog.hpp"
 
+#include "board/stm32f407/adc_packing.hpp"
 #include "board/stm32f407/gpio.hpp"
 #include "board/stm32f407/registers.hpp"
 
@@ -13,13 +14,30 @@ namespace adc = reg::adc;
 
 constexpr std::uint32_t kCountsMask = 0x0FFFU;
 
-// Sample time of one channel: SMPR1 holds channels 10..18, SMPR2 channels 0..9, three
-// bits each.
-void set_sample_time(std::uint32_t channel, std::uint32_t code) {
-  const cortex_m::Address smpr = channel >= 10U ? adc::kSmpr1 : adc::kSmpr2;
-  const unsigned shift = 3U * (channel % 10U);
-  write32(smpr, with_field(read32(smpr), shift, 3U, code));
+// The injected sequence in the order of kInputs, and every input's sample time (the
+// other channels keep their reset value, 0).
+constexpr hal::Result<std::uint32_t> injected_sequence() {
+  std::uint8_t channels[AdcSampler::kChannels] = {};
+  for (std::size_t i = 0; i < AdcSampler::kChannels; ++i) {
+    channels[i] = AdcSampler::kInputs[i]->channel;
+  }
+  return adc_jsqr(channels, AdcSampler::kChannels);
 }
+constexpr hal::Result<AdcSampleTimes> sample_times() {
+  hal::Result<AdcSampleTimes> times{{0U, 0U}, hal::Status::ok};
+  for (const AnalogPin* input : AdcSampler::kInputs) {
+    if (times.ok()) {
+      times = adc_with_sample_time(times.value, input->channel, kAdcSample.value);
+    }
+  }
+  return times;
+}
+constexpr hal::Result<std::uint32_t> kJsqr = injected_sequence();
+constexpr hal::Result<AdcSampleTimes> kSampleTimes = sample_times();
+static_assert(kJsqr.ok() && kSampleTimes.ok(), "channels and codes within RM0090's fields");
+
+// The DAC's code for 0 A, on the pin from the moment the channel is enabled.
+constexpr auto kDacZeroCounts = static_cast<hal::Counts>(kBipolarZeroCounts);
 
 }  // namespace
 
@@ -34,17 +52,9 @@ void AdcSampler::start() {
   write32(adc::kCcr,
           with_field(read32(adc::kCcr), adc::kCcrAdcpreShift, 2U, kAdcDivider / 2U - 1U));
   write32(adc::kCr1, adc::kCr1Scan);  // 12-bit, scan the whole injected group
-  for (const AnalogPin* input : kInputs) {
-    set_sample_time(input->channel, kAdcSample.value);
-  }
-  // With fewer than four conversions the injected sequence ends at JSQ4 (RM0090 13.13.12):
-  // three channels sit in JSQ2..JSQ4 and their results land in JDR1..JDR3.
-  std::uint32_t jsqr = (kChannels - 1U) << adc::kJsqrJlShift;
-  for (std::size_t i = 0; i < kChannels; ++i) {
-    const auto slot = static_cast<unsigned>(4U - kChannels + i);  // JSQ2, JSQ3, JSQ4 (0-based 1..3)
-    jsqr |= static_cast<std::uint32_t>(kInputs[i]->channel) << (5U * slot);
-  }
-  write32(adc::kJsqr, jsqr);
+  write32(adc::kSmpr1, kSampleTimes.value.smpr1);
+  write32(adc::kSmpr2, kSampleTimes.value.smpr2);
+  write32(adc::kJsqr, kJsqr.value);
   write32(adc::kSr, 0U);
   write32(adc::kCr2, (adc::kJextselTim2Trgo << adc::kCr2JextselShift) |
                          (adc::kJextenRising << adc::kCr2JextenShift) | adc::kCr2Adon);
@@ -76,6 +86,9 @@ void DacOutput::start() {
   configure_analog(kDriveReferenceOutput.pin);  // RM0090 14.2: the pin in analog mode
   cortex_m::set_bits32(reg::rcc::kApb1enr, reg::rcc::kApb1Dac);
   static_cast<void>(read32(reg::rcc::kApb1enr));
+  // Mid-scale before the enable: the output comes up at 0 A, not at the DHR's reset 0
+  // (-100 A, which the buffered output cannot even reach; board.hpp).
+  write32(reg::dac::kDhr12r1, kDacZeroCounts);
   cortex_m::set_bits32(reg::dac::kCr, reg::dac::kCrEn1);
   started_ = true;
 }

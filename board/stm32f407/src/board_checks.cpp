@@ -12,13 +12,16 @@ constexpr hal::Result<TimerSetting> kSpeedTimer =
 static_assert(kSpeedTimer.ok() && kSpeedTimer.value.psc == 83U && kSpeedTimer.value.arr == 4999U);
 static_assert(timer_period_ns(kApb1TimerHz, kSpeedTimer.value) == 5000000U);
 
-// The watchdog: 100 ms at the typical LSI. At the datasheet's fastest LSI (68 ms) it
-// still outlasts one 40 ms service interval and a late 5 ms tick.
+// The watchdog: 100 ms at the typical LSI. The 40 ms tick services it at its end, and a
+// tick counts as an overrun (which stops the servicing) only once it has run 20 ms, so
+// two services may be 40 + 20 ms apart, and one 5 ms period more for the 5 ms loop's
+// preemption of the late tick. Even at the datasheet's fastest LSI (47 kHz: 68 ms) the
+// watchdog outlasts those 65 ms.
 constexpr hal::Result<WatchdogSetting> kWatchdog =
     iwdg_setting(kWatchdogTimeout.count_us(), kLsiHz);
 static_assert(kWatchdog.ok() && iwdg_timeout_us(kWatchdog.value, kLsiHz) == 100000);
 static_assert(iwdg_timeout_us(kWatchdog.value, kLsiMaxHz) >
-              (kLoadLoopPeriod + kSpeedLoopPeriod).count_us());
+              (kLoadLoopPeriod + kLoadTickOverrunAfter + kSpeedLoopPeriod).count_us());
 
 // The store's window: two equal sectors, clear of the boot sector and of the code.
 static_assert(!kParameterWindow.overlaps(kFlashBase, kBootRegionBytes));

@@ -23,12 +23,17 @@ void select_system_clock(std::uint32_t source) {
   write32(rcc::kCfgr, with_field(read32(rcc::kCfgr), rcc::kCfgrSwShift, 2U, source));
 }
 
-// Back to the reset clock: HSI selected and confirmed, PLL and crystal off. The flash
-// keeps its 5 wait states, which are merely slow at 16 MHz.
+// Back to the reset clock: HSI selected and confirmed, every bus at /1, PLL and crystal
+// off. The flash keeps its 5 wait states, which are merely slow at 16 MHz. If SWS never
+// shows the HSI the core may still run on the PLL or the crystal: then nothing is
+// changed (the bus dividers must stay, and neither oscillator can be stopped anyway).
 ClockTreeResult fall_back(hal::Status status, ClockFault fault) {
   select_system_clock(rcc::kSwHsi);
-  wait_for(rcc::kCfgr, kSwsMask, rcc::kSwHsi << rcc::kCfgrSwsShift,
-           polls_for(kClockSwitchBudgetUs, kSysclkHz));
+  if (!wait_for(rcc::kCfgr, kSwsMask, rcc::kSwHsi << rcc::kCfgrSwsShift,
+                polls_for(kClockSwitchBudgetUs, kSysclkHz))) {
+    return {status, ClockFault::hsi_not_restored};
+  }
+  write32(rcc::kCfgr, read32(rcc::kCfgr) & ~rcc::kCfgrBusDividersMask);
   cortex_m::clear_bits32(rcc::kCr, rcc::kCrPllon | rcc::kCrHseon);
   return {status, fault};
 }
@@ -61,8 +66,19 @@ ClockTreeResult start_clock_tree() {
   cfgr = with_field(cfgr, rcc::kCfgrPpre2Shift, 3U, apb_prescaler_code(kApb2Divider));
   write32(rcc::kCfgr, cfgr);
 
-  // The PLL may only be configured while it is off, which it is out of reset.
-  write32(rcc::kPllcfgr, pllcfgr_value(read32(rcc::kPllcfgr), kPll, true));
+  // The PLL may only be configured while it is off. It is out of reset; a debugger or a
+  // boot loader may have left it on, so stop it first. The read-back shows the value took.
+  if ((read32(rcc::kCr) & rcc::kCrPllon) != 0U) {
+    cortex_m::clear_bits32(rcc::kCr, rcc::kCrPllon);
+    if (!wait_for(rcc::kCr, rcc::kCrPllrdy, 0U, hsi_polls(kPllLockBudgetUs))) {
+      return fall_back(hal::Status::unavailable, ClockFault::pll_config);
+    }
+  }
+  const std::uint32_t pllcfgr = pllcfgr_value(read32(rcc::kPllcfgr), kPll, true);
+  write32(rcc::kPllcfgr, pllcfgr);
+  if (read32(rcc::kPllcfgr) != pllcfgr) {
+    return fall_back(hal::Status::unavailable, ClockFault::pll_config);
+  }
   cortex_m::set_bits32(rcc::kCr, rcc::kCrPllon);
   if (!wait_for(rcc::kCr, rcc::kCrPllrdy, rcc::kCrPllrdy, hsi_polls(kPllLockBudgetUs))) {
     return fall_back(hal::Status::timeout, ClockFault::pll_not_locked);

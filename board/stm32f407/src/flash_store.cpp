@@ -10,7 +10,6 @@ using cortex_m::write32;
 namespace fl = reg::flash;
 
 constexpr std::uint32_t kPsize = fl::kPsizeX32 << fl::kCrPsizeShift;
-constexpr std::uint32_t kErased = 0xFFFFFFFFU;
 
 bool unlock() {
   if ((read32(fl::kCr) & fl::kCrLock) != 0U) {
@@ -33,6 +32,17 @@ void data_cache_reset_on() {
   cortex_m::set_bits32(fl::kAcr, fl::kAcrDcrst);
   cortex_m::clear_bits32(fl::kAcr, fl::kAcrDcrst);
   cortex_m::set_bits32(fl::kAcr, fl::kAcrDcen);
+}
+
+// After a program or an erase. FLASH_CR cannot be written while BSY is set (the write
+// would stall the bus until the operation ends, the loops with it), so after a BSY
+// timeout the interface is left unlocked: the next operation finds it busy, or finds it
+// idle and locks it at its own end. The data cache comes back either way (it is FLASH_ACR).
+void end_operation(hal::Status status) {
+  if (status != hal::Status::timeout) {
+    lock();
+  }
+  data_cache_reset_on();
 }
 
 void clear_flags() {
@@ -83,7 +93,7 @@ hal::Status FlashParameterStore::do_read(std::size_t address, std::uint8_t* buff
 
 hal::Status FlashParameterStore::program_word(std::uint32_t address, std::uint32_t value) {
   const std::uint32_t current = read32(address);
-  const std::uint32_t target = current & value;
+  const std::uint32_t target = flash_programmed(current, value);
   if (target == current) {
     return hal::Status::ok;  // no bit to clear: leave the cells alone
   }
@@ -114,18 +124,9 @@ hal::Status FlashParameterStore::do_program(std::size_t address, const std::uint
   const std::uint32_t end = first + static_cast<std::uint32_t>(size);
   hal::Status status = hal::Status::ok;
   for (std::uint32_t word = first & ~3U; word < end && status == hal::Status::ok; word += 4U) {
-    std::uint32_t value = kErased;
-    for (std::uint32_t b = 0U; b < 4U; ++b) {
-      const std::uint32_t at = word + b;
-      if (at >= first && at < end) {
-        const std::uint32_t shift = 8U * b;
-        value &= ~(0xFFU << shift) | (static_cast<std::uint32_t>(data[at - first]) << shift);
-      }
-    }
-    status = program_word(word, value);
+    status = program_word(word, flash_word_value(word, first, end, data));
   }
-  lock();
-  data_cache_reset_on();
+  end_operation(status);
   return status;
 }
 
@@ -135,38 +136,51 @@ hal::Status FlashParameterStore::do_erase_sector(std::size_t sector) {
     return hal::Status::out_of_range;
   }
   clear_flags();  // stale flags from before would fail this operation
-  if (finish(kFlashWordBudget) != hal::Status::ok || !unlock()) {
-    return hal::Status::unavailable;
+  if (finish(kFlashWordBudget) != hal::Status::ok) {
+    return hal::Status::unavailable;  // busy from before
   }
-  data_cache_off();
-  // The erase stalls every fetch from flash, the loop interrupts' included: hold the
-  // watchdog off for it, and put the loop timeout back as soon as it is done.
+  // The erase stalls every fetch from flash, the loop interrupts' included: the watchdog
+  // is held off for it, and the loop timeout put back as soon as it is done. Without the
+  // stretch the stall would reset the controller, so no stretch, no erase.
   const bool stretch = watchdog_.started();
   const hal::Duration loop_timeout = watchdog_.timeout();
-  if (stretch) {
-    watchdog_.set_timeout(kWatchdogEraseTimeout);
+  if (stretch && watchdog_.set_timeout(kWatchdogEraseTimeout) != hal::Status::ok) {
+    static_cast<void>(restore_watchdog(loop_timeout));  // undo whatever half of it took
+    return hal::Status::unavailable;
   }
-  const std::uint32_t select = kPsize | fl::kCrSer | (device.value << fl::kCrSnbShift);
-  write32(fl::kCr, select);
-  write32(fl::kCr, select | fl::kCrStrt);
-  hal::Status status = finish(kFlashEraseBudget);
-  if (stretch) {
-    watchdog_.set_timeout(loop_timeout);
+  hal::Status status = unlock() ? hal::Status::ok : hal::Status::unavailable;
+  if (status == hal::Status::ok) {
+    data_cache_off();
+    const std::uint32_t select = kPsize | fl::kCrSer | (device.value << fl::kCrSnbShift);
+    write32(fl::kCr, select);
+    write32(fl::kCr, select | fl::kCrStrt);
+    status = finish(kFlashEraseBudget);
+    end_operation(status);
   }
-  lock();
-  data_cache_reset_on();
+  // A watchdog left at 2 s is a fault of its own, even after a good erase.
+  const hal::Status restored = stretch ? restore_watchdog(loop_timeout) : hal::Status::ok;
   if (status != hal::Status::ok) {
     return status;
+  }
+  if (restored != hal::Status::ok) {
+    return restored;
   }
   // Blank check: an erase that reported success but left a programmed word is a fault.
   const std::uint32_t base = kParameterWindow.base() +
                              kParameterWindow.sector_bytes() * static_cast<std::uint32_t>(sector);
   for (std::uint32_t a = base; a < base + kParameterWindow.sector_bytes(); a += 4U) {
-    if (read32(a) != kErased) {
+    if (read32(a) != kFlashErasedWord) {
       return hal::Status::unavailable;
     }
   }
   return hal::Status::ok;
+}
+
+hal::Status FlashParameterStore::restore_watchdog(hal::Duration loop_timeout) {
+  if (watchdog_.set_timeout(loop_timeout) == hal::Status::ok) {
+    return hal::Status::ok;
+  }
+  return watchdog_.set_timeout(loop_timeout);  // once more, then it is the caller's failure
 }
 
 }  // namespace board::stm32f407

@@ -1,7 +1,9 @@
 // The composition root of the production controller: clocks, then the drivers, then the
 // firmware on them. TIM2 runs the 5 ms loop and pends the 40 ms loop (TIM7's vector) on
 // every 8th tick; the IWDG guards both; USART2 is the operator link; flash sectors 1 and
-// 2 hold the parameters. Everything is static: no heap.
+// 2 hold the parameters. Before the firmware starts, one boot line on the link says why the
+// chip reset, how the clock tree came up and which exception (if any) reset it
+// (boot_report.hpp). Everything is static: no heap.
 #include <cstdint>
 #include <new>
 
@@ -9,6 +11,7 @@
 #include "board/cortex_m/startup.hpp"
 #include "board/stm32f407/analog.hpp"
 #include "board/stm32f407/board.hpp"
+#include "board/stm32f407/boot_report.hpp"
 #include "board/stm32f407/clock_tree.hpp"
 #include "board/stm32f407/flash_store.hpp"
 #include "board/stm32f407/gpio.hpp"
@@ -35,6 +38,10 @@ struct RetainedLog {
   union {
     firmware::ProductionLog log;
   };
+  // The link's receive errors so far, for the next boot line; with its own check word,
+  // so a layout from another image reads as 0.
+  std::uint32_t receive_errors;
+  std::uint32_t receive_errors_inverse;
 };
 
 // NOLINTBEGIN(cppcoreguidelines-avoid-non-const-global-variables): the board's parts
@@ -48,11 +55,28 @@ LinkTxRing link_tx;
 Usart link(link_rx, link_tx);
 // NOLINTEND(cppcoreguidelines-avoid-non-const-global-variables)
 
-// RCC_CSR says why the chip reset; power-on and brown-out leave the SRAM undefined.
-bool ram_was_lost() {
+// RCC_CSR's reset flags, read before RMVF clears them so that the next reset's flags
+// are its own.
+std::uint32_t take_reset_flags() {
   const std::uint32_t csr = board::cortex_m::read32(reg::rcc::kCsr);
-  board::cortex_m::set_bits32(reg::rcc::kCsr, reg::rcc::kCsrRmvf);  // the next reset's own
-  return (csr & (reg::rcc::kCsrPorrstf | reg::rcc::kCsrBorrstf)) != 0U;
+  board::cortex_m::set_bits32(reg::rcc::kCsr, reg::rcc::kCsrRmvf);
+  return csr;
+}
+
+// The previous run's receive errors (0 if the RAM was lost or holds no count), and this
+// run's count from 0.
+std::uint32_t take_receive_errors(bool ram_lost) {
+  RetainedLog& r = retained_log;
+  const bool kept = !ram_lost && r.receive_errors == ~r.receive_errors_inverse;
+  const std::uint32_t previous = kept ? r.receive_errors : 0U;
+  r.receive_errors = 0U;
+  r.receive_errors_inverse = ~0U;
+  return previous;
+}
+
+void keep_receive_errors(std::uint32_t count) {
+  retained_log.receive_errors_inverse = ~count;
+  retained_log.receive_errors = count;
 }
 
 firmware::ProductionLog& production_log(bool ram_lost) {
@@ -100,7 +124,13 @@ extern "C" void saw_after_main(int /*result*/) {
 }
 
 extern "C" int saw_main() {
-  const bool ram_lost = ram_was_lost();
+  // The vector table is sector 0's (stm32f407.ld): named, not left to the boot alias at 0.
+  board::cortex_m::write32(board::cortex_m::kScbVtor, kFlashBase);
+  asm volatile("dsb\n isb" ::: "memory");
+  const std::uint32_t reset_flags = take_reset_flags();
+  const bool lost_ram = ram_lost(reset_flags);
+  const std::uint32_t exception = board::cortex_m::last_unexpected_exception();
+  const std::uint32_t receive_errors = take_receive_errors(lost_ram);
   const ClockTreeResult clocks = start_clock_tree();
 
   // The outputs first, in their safe states; the alarm lit until the firmware says
@@ -113,7 +143,17 @@ extern "C" int saw_main() {
   drive_reverse.configure(hal::State::inactive);
   computer_select.configure(hal::State::inactive);
   alarm.configure(hal::State::active);
-  if (clocks.status != hal::Status::ok) {
+
+  // The boot line, also after a clock-tree failure (on the HSI's rate), unless no clock
+  // is known at all. Blocking, with a bounded wait per byte.
+  const bool clocks_ok = clocks.status == hal::Status::ok;
+  if (clocks.fault != ClockFault::hsi_not_restored &&
+      link.start(clocks_ok ? kLinkBaud : kLinkBaudOnHsi) == hal::Status::ok) {
+    const BootLine line =
+        boot_line({reset_cause(reset_flags), clocks.fault, exception, receive_errors});
+    static_cast<void>(link.write_blocking(line.text, line.length));
+  }
+  if (!clocks_ok) {
     park(drive_forward, drive_reverse, computer_select, alarm);  // no rate in board.hpp holds
   }
 
@@ -136,7 +176,6 @@ extern "C" int saw_main() {
   static DacOutput drive_reference;
   sampler.start();
   drive_reference.start();
-  static_cast<void>(link.start());  // refuses only a baud rate board.hpp already asserts
   static IndependentWatchdog watchdog;
   static FlashParameterStore store(clock, watchdog);
 
@@ -149,12 +188,13 @@ extern "C" int saw_main() {
   static const firmware::Scaling scaling{kSawCurrentInput.scaling, kTachometerInput.scaling,
                                          kArmatureCurrentInput.scaling,
                                          kDriveReferenceOutput.scaling};
-  static firmware::Firmware fw(io, scaling, production_log(ram_lost));
+  static firmware::Firmware fw(io, scaling, production_log(lost_ram));
 
   if (fw.start() != hal::Status::ok) {
     park(drive_forward, drive_reverse, computer_select, alarm);
   }
   for (;;) {
     fw.background();
+    keep_receive_errors(link.receive_errors());
   }
 }

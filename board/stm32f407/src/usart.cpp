@@ -3,6 +3,7 @@
 #include "board/cortex_m/core.hpp"
 #include "board/stm32f407/gpio.hpp"
 #include "board/stm32f407/registers.hpp"
+#include "board/stm32f407/wait.hpp"
 
 namespace board::stm32f407 {
 namespace {
@@ -15,8 +16,8 @@ constexpr cortex_m::Address kBase = usart::kUsart2;
 
 }  // namespace
 
-hal::Status Usart::start() {
-  if (!kLinkBaud.ok()) {
+hal::Status Usart::start(hal::Result<BaudSetting> baud) {
+  if (!baud.ok()) {
     return hal::Status::out_of_range;
   }
   configure_alternate(kLinkTxPin, kLinkAlternateFunction);
@@ -25,7 +26,7 @@ hal::Status Usart::start() {
   static_cast<void>(read32(reg::rcc::kApb1enr));
 
   write32(kBase + usart::kCr1, 0U);  // 8N1, oversampling by 16; BRR only while disabled
-  write32(kBase + usart::kBrr, kLinkBaud.value.brr);
+  write32(kBase + usart::kBrr, baud.value.brr);
   write32(kBase + usart::kCr1, usart::kCr1Ue | usart::kCr1Te | usart::kCr1Re | usart::kCr1Rxneie);
   cortex_m::nvic_set_priority(kUsart2Irq, kLinkPriority);
   cortex_m::nvic_enable(kUsart2Irq);
@@ -35,14 +36,16 @@ hal::Status Usart::start() {
 
 void Usart::on_interrupt() {
   const std::uint32_t sr = read32(kBase + usart::kSr);
-  if ((sr & (usart::kSrRxne | usart::kSrOre | usart::kSrFe)) != 0U) {
-    // Reading DR after SR clears RXNE, and ORE and FE with it (RM0090 30.6.1).
+  if ((sr & (usart::kSrRxne | usart::kSrOre | usart::kSrFe | usart::kSrNf)) != 0U) {
+    // Reading DR after SR clears RXNE, and ORE, FE and NF with it (RM0090 30.6.1).
     const auto byte = static_cast<std::uint8_t>(read32(kBase + usart::kDr));
-    const bool damaged = (sr & (usart::kSrOre | usart::kSrFe)) != 0U;
-    if (damaged) {
+    // A framing error or noise makes DR's byte a guess: dropped, and counted. An overrun
+    // lost the byte after DR's, which is itself good: counted, and DR's byte kept.
+    const bool garbled = (sr & (usart::kSrFe | usart::kSrNf)) != 0U;
+    if (garbled || (sr & usart::kSrOre) != 0U) {
       receive_errors_.fetch_add(1U, std::memory_order_relaxed);
     }
-    if ((sr & usart::kSrRxne) != 0U && !rx_.push(byte)) {
+    if (!garbled && (sr & usart::kSrRxne) != 0U && !rx_.push(byte)) {
       receive_errors_.fetch_add(1U, std::memory_order_relaxed);
     }
   }
@@ -74,6 +77,19 @@ std::size_t Usart::do_write(const std::uint8_t* data, std::size_t size) {
     cortex_m::set_bits32(kBase + usart::kCr1, usart::kCr1Txeie);
   }
   return queued;
+}
+
+std::size_t Usart::write_blocking(const char* text, std::size_t size) {
+  if (!started_) {
+    return 0;
+  }
+  const std::uint32_t polls = polls_for(kLinkByteBudgetUs, kSysclkHz);
+  std::size_t sent = 0;
+  while (sent < size && wait_for(kBase + usart::kSr, usart::kSrTxe, usart::kSrTxe, polls)) {
+    write32(kBase + usart::kDr, static_cast<std::uint8_t>(text[sent]));
+    ++sent;
+  }
+  return sent;
 }
 
 std::size_t Usart::do_read(std::uint8_t* buffer, std::size_t capacity) {

@@ -19,7 +19,9 @@ namespace board::stm32f407 {
 // --- Clock tree ---------------------------------------------------------------------
 inline constexpr std::uint32_t kHseHz = 8000000U;   // crystal
 inline constexpr std::uint32_t kHsiHz = 16000000U;  // internal RC, the reset clock
-inline constexpr PllConfig kPll{8U, 336U, 2U, 7U};  // 1 MHz VCO input, 336 MHz VCO
+// M = 4: a 2 MHz VCO input, the top of RM0090's 1..2 MHz range, which it recommends
+// to limit the PLL's jitter; N = 168 gives the 336 MHz VCO, P = 2 and Q = 7 divide it.
+inline constexpr PllConfig kPll{4U, 168U, 2U, 7U};
 inline constexpr PllClocks kPllClocks = pll_clocks(kHseHz, kPll);
 inline constexpr std::uint32_t kSysclkHz = kPllClocks.sysclk_hz;
 inline constexpr std::uint32_t kAhbDivider = 1U;
@@ -57,6 +59,10 @@ inline constexpr std::uint8_t kClockWrapPriority = 0x00U;
 inline constexpr std::uint8_t kLinkPriority = 0x10U;
 inline constexpr std::uint8_t kSpeedLoopPriority = 0x20U;
 inline constexpr std::uint8_t kLoadLoopPriority = 0x30U;
+// The firmware counts a 40 ms tick as an overrun only once it has taken half its period
+// (firmware/src/load_loop.cpp): a tick may end this late and still service the watchdog.
+inline constexpr hal::Duration kLoadTickOverrunAfter =
+    hal::Duration::microseconds(kLoadLoopPeriod.count_us() / 2);
 inline constexpr unsigned kIrqCount = 82U;   // RM0090 table 61, FPU = 81 is the last
 inline constexpr unsigned kTim2Irq = 28U;    // speed loop
 inline constexpr unsigned kUsart2Irq = 38U;  // operator link
@@ -118,9 +124,25 @@ inline constexpr AnalogPin kTachometerInput{
 inline constexpr AnalogPin kArmatureCurrentInput{
     {Port::c, 2U, hal::Polarity::active_high}, 12U, bipolar(100.0F)};  // +-100 A
 // DAC channel 1 on PA4 (fixed by the chip): the current reference, +-100 A. At reset the
-// DAC is off; the select relay, de-energised, keeps the reference off the drive.
+// DAC is off; the select relay, de-energised, keeps the reference off the drive. The
+// driver writes mid-scale (0 A) before enabling the channel.
+//
+// The output buffer (on: it drives the isolation amplifier) is linear only from 0.2 V to
+// VDDA - 0.2 V (DS8626, DAC characteristics): codes 248 .. 3847 at VDDA = 3.3 V, about
+// -87.9 .. +87.8 A. Beyond them the pin saturates, so the drive gets less than commanded.
+// The default armature_current_limit_a (80 A) is inside; the parameter accepts up to
+// 100 A, which this board delivers only up to about +-88 A. The firmware's limits are
+// left as they are (the simulated board has no such range).
 inline constexpr AnalogPin kDriveReferenceOutput{
     {Port::a, 4U, hal::Polarity::active_high}, 1U, bipolar(100.0F)};
+inline constexpr std::uint32_t kVddaMv = 3300U;
+inline constexpr std::uint32_t kDacBufferHeadroomMv = 200U;
+// The codes nearest to the two ends of the buffer's linear range.
+inline constexpr hal::Counts kDacLinearMinCounts =
+    static_cast<hal::Counts>((kDacBufferHeadroomMv * kConverterMaxCounts + kVddaMv / 2U) / kVddaMv);
+inline constexpr hal::Counts kDacLinearMaxCounts = static_cast<hal::Counts>(
+    ((kVddaMv - kDacBufferHeadroomMv) * kConverterMaxCounts + kVddaMv / 2U) / kVddaMv);
+static_assert(kDacLinearMinCounts == 248U && kDacLinearMaxCounts == 3847U);
 inline constexpr std::uint32_t kAnalogSourceOhm = 10000U;
 inline constexpr std::uint32_t kAdcDivider = adc_prescaler(kApb2Hz);
 inline constexpr std::uint32_t kAdcHz = kApb2Hz / kAdcDivider;
@@ -138,6 +160,13 @@ inline constexpr std::uint32_t kOperatorLinkBaud = 115200U;  // telemetry needs 
 inline constexpr hal::Result<BaudSetting> kLinkBaud = usart_baud(kApb1Hz, kOperatorLinkBaud);
 static_assert(kLinkBaud.ok() && kLinkBaud.value.error_ppm < 10000 &&
               kLinkBaud.value.error_ppm > -10000);
+// After a clock-tree failure the chip runs on the HSI with every bus at /1 (clock_tree.hpp):
+// the boot line still goes out at the right rate.
+inline constexpr hal::Result<BaudSetting> kLinkBaudOnHsi = usart_baud(kHsiHz, kOperatorLinkBaud);
+static_assert(kLinkBaudOnHsi.ok() && kLinkBaudOnHsi.value.error_ppm < 10000 &&
+              kLinkBaudOnHsi.value.error_ppm > -10000);
+// A blocking write waits at most this long for room for each byte (two byte times).
+inline constexpr std::uint32_t kLinkByteBudgetUs = 2U * 10U * kHzPerMhz / kOperatorLinkBaud + 1U;
 inline constexpr std::size_t kLinkRxRingBytes = 256;  // 22 ms of bytes at full rate
 inline constexpr std::size_t kLinkTxRingBytes = 512;  // a few lines; the firmware keeps the rest
 

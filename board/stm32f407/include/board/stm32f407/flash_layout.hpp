@@ -94,4 +94,29 @@ struct StoreWindow {
   }
 };
 
+// --- Programming in 32-bit words (x32 parallelism) -------------------------------------
+inline constexpr std::uint32_t kFlashErasedWord = 0xFFFFFFFFU;
+
+// The word to program at the 4-aligned device address `word` for the bytes [first, end),
+// where data[0] belongs at `first`: each byte of the range in its lane (little-endian),
+// 0xFF in the lanes outside it, which programs nothing there.
+constexpr std::uint32_t flash_word_value(std::uint32_t word, std::uint32_t first, std::uint32_t end,
+                                         const std::uint8_t* data) {
+  std::uint32_t value = kFlashErasedWord;
+  for (std::uint32_t b = 0U; b < 4U; ++b) {
+    const std::uint32_t at = word + b;
+    if (at >= first && at < end) {
+      const std::uint32_t shift = 8U * b;
+      value &= ~(0xFFU << shift) | (static_cast<std::uint32_t>(data[at - first]) << shift);
+    }
+  }
+  return value;
+}
+
+// What a word holds after `value` is programmed over `current`: a program only clears
+// bits. Equal to `current` when there is nothing to program.
+constexpr std::uint32_t flash_programmed(std::uint32_t current, std::uint32_t value) {
+  return current & value;
+}
+
 }  // namespace board::stm32f407

@@ -6,7 +6,10 @@
 // The F407's flash is a single bank, so while it erases or programs every fetch from it
 // waits: the loops stall for the erase, 250 ms typical. The firmware saves only with the
 // carriage at rest; this driver stretches the watchdog over the erase so the stall does
-// not reset the controller. Every wait is bounded by the clock and by a poll count.
+// not reset the controller. An erase is refused (unavailable) when the watchdog does not
+// take the stretch, and fails (with the watchdog's status) when the loop timeout cannot
+// be put back after it, even on a second try. Every wait is bounded by the clock and by a
+// poll count.
 #pragma once
 
 #include <cstddef>
@@ -34,6 +37,8 @@ class FlashParameterStore final : public hal::ParameterStore {
   // Waits for BSY to clear within `budget`, then reports and clears the error flags.
   hal::Status finish(hal::Duration budget);
   hal::Status program_word(std::uint32_t address, std::uint32_t value);
+  // The loop timeout back after an erase, tried twice.
+  hal::Status restore_watchdog(hal::Duration loop_timeout);
 
   hal::Clock& clock_;
   IndependentWatchdog& watchdog_;

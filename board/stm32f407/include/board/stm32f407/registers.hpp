@@ -36,6 +36,7 @@ inline constexpr unsigned kCfgrSwsShift = 2U;  // the clock actually in use
 inline constexpr unsigned kCfgrHpreShift = 4U;
 inline constexpr unsigned kCfgrPpre1Shift = 10U;
 inline constexpr unsigned kCfgrPpre2Shift = 13U;
+inline constexpr std::uint32_t kCfgrBusDividersMask = 0xFCF0U;  // HPRE, PPRE1, PPRE2
 inline constexpr std::uint32_t kSwHsi = 0U;
 inline constexpr std::uint32_t kSwPll = 2U;
 inline constexpr std::uint32_t kApb1Tim2 = bit(0U);
@@ -51,6 +52,8 @@ inline constexpr std::uint32_t kCsrPinrstf = bit(26U);
 inline constexpr std::uint32_t kCsrPorrstf = bit(27U);
 inline constexpr std::uint32_t kCsrSftrstf = bit(28U);
 inline constexpr std::uint32_t kCsrIwdgrstf = bit(29U);
+inline constexpr std::uint32_t kCsrWwdgrstf = bit(30U);
+inline constexpr std::uint32_t kCsrLpwrrstf = bit(31U);
 }  // namespace rcc
 
 // --- Power control: voltage scale 1 for 168 MHz (RM0090 5.4.1) ----------------------
@@ -158,6 +161,9 @@ inline constexpr std::uint32_t kJextselTim2Trgo = 3U;
 inline constexpr unsigned kCr2JextenShift = 20U;
 inline constexpr std::uint32_t kJextenRising = 1U;
 inline constexpr unsigned kJsqrJlShift = 20U;
+inline constexpr unsigned kJsqrSlotBits = 5U;  // JSQ1 [4:0] .. JSQ4 [19:15]
+inline constexpr unsigned kSmprBits = 3U;      // SMPx, ten channels to a register
+inline constexpr std::uint32_t kMaxChannel = 18U;
 inline constexpr unsigned kCcrAdcpreShift = 16U;
 }  // namespace adc
 
@@ -178,6 +184,7 @@ inline constexpr Address kDr = 0x04U;
 inline constexpr Address kBrr = 0x08U;
 inline constexpr Address kCr1 = 0x0CU;
 inline constexpr std::uint32_t kSrFe = bit(1U);
+inline constexpr std::uint32_t kSrNf = bit(2U);
 inline constexpr std::uint32_t kSrOre = bit(3U);
 inline constexpr std::uint32_t kSrRxne = bit(5U);
 inline constexpr std::uint32_t kSrTxe = bit(7U);
@@ -200,6 +207,8 @@ inline constexpr std::uint32_t kKeyUnlock = 0x5555U;
 inline constexpr std::uint32_t kKeyStart = 0xCCCCU;
 inline constexpr std::uint32_t kSrPvu = bit(0U);
 inline constexpr std::uint32_t kSrRvu = bit(1U);
+inline constexpr std::uint32_t kPrMask = 0x7U;
+inline constexpr std::uint32_t kRlrMask = 0xFFFU;
 }  // namespace iwdg
 
 // --- Debug support: stop the watchdog while the core is halted (RM0090 38.16.4) -----

@@ -1,4 +1,5 @@
-// USART2, the operator link: 115200 8N1, interrupt-driven both ways and never blocking.
+// USART2, the operator link: 115200 8N1, interrupt-driven both ways and never blocking
+// (but for the boot line, write_blocking()).
 // The receive interrupt moves each byte into a ring the background empties; the
 // background fills a transmit ring the TXE interrupt drains.
 #pragma once
@@ -52,11 +53,18 @@ class Usart final : public hal::SerialPort {
   // The rings live outside the object: all zeros, they go to .bss, while the object
   // (which has a vtable pointer) is copied from flash at start-up.
   constexpr Usart(LinkRxRing& rx, LinkTxRing& tx) : rx_(rx), tx_(tx) {}
-  // Pins, clock, baud divisor, then receiver, transmitter and the receive interrupt.
-  hal::Status start();
+  // Pins, clock, baud divisor (kLinkBaud, or kLinkBaudOnHsi after a clock-tree failure),
+  // then receiver, transmitter and the receive interrupt. Refuses a failed setting.
+  hal::Status start(hal::Result<BaudSetting> baud);
   // The USART2 vector.
   void on_interrupt();
-  // Bytes lost to a full receive ring, a receive overrun or a framing error.
+  // Writes straight to the data register, waiting at most kLinkByteBudgetUs for room for
+  // each byte (whatever the core clock: the polls are counted at 168 MHz) and stopping at
+  // the first byte that finds none. Only before the first write(), whose interrupt-driven
+  // bytes it would interleave with. The bytes sent.
+  std::size_t write_blocking(const char* text, std::size_t size);
+  // Bytes lost to a full receive ring or a receive overrun, and bytes dropped for a
+  // framing error or noise.
   std::uint32_t receive_errors() const { return receive_errors_.load(std::memory_order_relaxed); }
 
  private:

@@ -12,8 +12,11 @@ namespace board::stm32f407 {
 
 class IndependentWatchdog final : public hal::Watchdog {
  public:
-  // Reprograms a running watchdog and reloads it; does nothing before start().
+  // Reprograms a running watchdog and reloads it; does nothing before start(). Safe
+  // against the loop interrupt's service() in between. ok only once PR and RLR read back
+  // as written; otherwise the hardware may hold the old values or half of the new ones.
   hal::Status set_timeout(hal::Duration timeout);
+  // The last timeout the hardware accepted (zero if none was).
   hal::Duration timeout() const { return timeout_; }
   bool started() const { return started_; }
 
