@@ -154,19 +154,21 @@ bool QemuLink::receive(pil::Frame& frame) {
   if (from_board_ < 0) {
     return fail("the link is down");
   }
-  std::array<std::uint8_t, 256> buffer{};
   for (;;) {
-    pollfd p{from_board_, POLLIN, 0};
-    const int ready = poll(&p, 1, reply_timeout_ms_);
-    if (ready == 0) {
-      return fail("no frame from the board in " + std::to_string(reply_timeout_ms_) + " ms");
+    if (pending_at_ == pending_end_) {
+      pollfd p{from_board_, POLLIN, 0};
+      const int ready = poll(&p, 1, reply_timeout_ms_);
+      if (ready == 0) {
+        return fail("no frame from the board in " + std::to_string(reply_timeout_ms_) + " ms");
+      }
+      const ssize_t n = read(from_board_, pending_.data(), pending_.size());
+      if (n <= 0) {
+        return fail("the board's link closed (QEMU exited)");
+      }
+      pending_at_ = 0;
+      pending_end_ = static_cast<std::size_t>(n);
     }
-    // One byte at a time: the next frame's bytes must stay in the pipe for the next call.
-    const ssize_t n = read(from_board_, buffer.data(), 1);
-    if (n <= 0) {
-      return fail("the board's link closed (QEMU exited)");
-    }
-    const pil::Decoder::Event e = decoder_.push(buffer[0]);
+    const pil::Decoder::Event e = decoder_.push(pending_[pending_at_++]);
     if (e == pil::Decoder::Event::error) {
       return fail("a corrupt frame from the board (error " +
                   std::to_string(static_cast<int>(decoder_.error())) + ")");

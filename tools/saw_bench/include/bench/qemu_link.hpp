@@ -7,6 +7,8 @@
 
 #include <sys/types.h>
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -62,6 +64,10 @@ class QemuLink {
   std::uint32_t sequence_ = 1;
   int reply_timeout_ms_ = 10000;
   board::mps2::pil::Decoder decoder_;
+  // Bytes read from the pipe and not decoded yet: a read may take the next frame's start.
+  std::array<std::uint8_t, 512> pending_{};
+  std::size_t pending_at_ = 0;
+  std::size_t pending_end_ = 0;
   board::mps2::pil::HelloPayload hello_{};
   std::string error_;
 };
