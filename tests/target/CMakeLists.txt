@@ -72,3 +72,11 @@ foreach(check IN ITEMS periods:1 hang-speed:2 hang-load:3)
   target_include_directories(${image} PRIVATE ${mps2_dir}/src)
   add_test(NAME mps2.${check_name} COMMAND ${image})
 endforeach()
+
+# The heap guard: an image that pulls in malloc must fail to link, and say why.
+saw_add_image(heap_guard_probe LINKER_SCRIPT ${mps2_dir}/mps2-an386.ld
+  SOURCES heap_guard_probe.cpp ${mps2_dir}/src/vectors.cpp LIBS board_mps2)
+set_target_properties(heap_guard_probe PROPERTIES EXCLUDE_FROM_ALL TRUE)
+add_test(NAME heap_guard COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target heap_guard_probe)
+set_tests_properties(heap_guard PROPERTIES
+  PASS_REGULAR_EXPRESSION "an allocator was linked into a heap-free image")
