@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <fstream>
 #include <optional>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -53,8 +52,55 @@ std::optional<std::int64_t> evaluate(const std::string& expression) {
   return total;
 }
 
+// Plain string scanning, not <regex>: GCC 12's std::regex trips -Wmaybe-uninitialized
+// inside libstdc++ in the sanitizer build.
 std::string without_comments(const std::string& script) {
-  return std::regex_replace(script, std::regex(R"(/\*[\s\S]*?\*/)"), " ");
+  std::string out;
+  std::size_t at = 0;
+  while (at < script.size()) {
+    const std::size_t open = script.find("/*", at);
+    if (open == std::string::npos) {
+      out += script.substr(at);
+      break;
+    }
+    out += script.substr(at, open - at) + " ";
+    const std::size_t close = script.find("*/", open + 2);
+    at = close == std::string::npos ? script.size() : close + 2;
+  }
+  return out;
+}
+
+bool is_name_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '.';
+}
+
+// Where `name` appears as a whole word, at or after `from`.
+std::size_t find_word(const std::string& text, const std::string& name, std::size_t from = 0) {
+  for (std::size_t at = text.find(name, from); at != std::string::npos;
+       at = text.find(name, at + 1)) {
+    const bool starts = at == 0 || !is_name_char(text[at - 1]);
+    const bool ends = at + name.size() >= text.size() || !is_name_char(text[at + name.size()]);
+    if (starts && ends) {
+      return at;
+    }
+  }
+  return std::string::npos;
+}
+
+// The text after `key` (then optional blanks and '=') up to the first of `stops`.
+std::optional<std::string> value_after(const std::string& line, const std::string& key,
+                                       const char* stops) {
+  const std::size_t at = find_word(line, key);
+  if (at == std::string::npos) {
+    return std::nullopt;
+  }
+  std::size_t from = line.find_first_not_of(" \t", at + key.size());
+  if (from == std::string::npos || line[from] != '=') {
+    return std::nullopt;
+  }
+  ++from;
+  const std::size_t to = line.find_first_of(stops, from);
+  return line.substr(from, to == std::string::npos ? std::string::npos : to - from);
 }
 
 struct Region {
@@ -62,30 +108,44 @@ struct Region {
   std::int64_t length;
 };
 
+// "NAME (rx) : ORIGIN = ..., LENGTH = ..." inside MEMORY.
 std::optional<Region> region(const std::string& script, const std::string& name) {
-  const std::regex line(name +
-                        R"(\s*\([a-z]*\)\s*:\s*ORIGIN\s*=\s*([^,\n]+),\s*LENGTH\s*=\s*([^\n]+))");
-  std::smatch m;
   const std::string text = without_comments(script);
-  if (!std::regex_search(text, m, line)) {
-    return std::nullopt;
+  for (std::size_t at = find_word(text, name); at != std::string::npos;
+       at = find_word(text, name, at + 1)) {
+    const std::size_t eol = text.find('\n', at);
+    const std::string line =
+        text.substr(at, eol == std::string::npos ? std::string::npos : eol - at);
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos || line.find("ORIGIN") == std::string::npos) {
+      continue;
+    }
+    const auto origin_text = value_after(line, "ORIGIN", ",");
+    const auto length_text = value_after(line, "LENGTH", "\n");
+    if (!origin_text || !length_text) {
+      return std::nullopt;
+    }
+    const std::optional<std::int64_t> origin = evaluate(*origin_text);
+    const std::optional<std::int64_t> length = evaluate(*length_text);
+    if (!origin || !length) {
+      return std::nullopt;
+    }
+    return Region{*origin, *length};
   }
-  const std::optional<std::int64_t> origin = evaluate(m[1].str());
-  const std::optional<std::int64_t> length = evaluate(m[2].str());
-  if (!origin || !length) {
-    return std::nullopt;
-  }
-  return Region{*origin, *length};
+  return std::nullopt;
 }
 
+// "name = expression;" anywhere in the script.
 std::optional<std::int64_t> symbol(const std::string& script, const std::string& name) {
-  const std::regex line(R"((^|[\s;]))" + name + R"(\s*=\s*([^;]+);)");
-  std::smatch m;
   const std::string text = without_comments(script);
-  if (!std::regex_search(text, m, line)) {
-    return std::nullopt;
+  for (std::size_t at = find_word(text, name); at != std::string::npos;
+       at = find_word(text, name, at + 1)) {
+    const auto value = value_after(text.substr(at), name, ";");
+    if (value) {
+      return evaluate(*value);
+    }
   }
-  return evaluate(m[2].str());
+  return std::nullopt;
 }
 
 std::string read_script() {
