@@ -22,7 +22,7 @@ __parameter_store_end = 0x0800C000;
    background, each with a 104-byte frame (FPU context). GCC's -fcallgraph-info=su gives
    at most 1.3 KiB for the background (a SET that rebuilds the tuner), 0.6 KiB for the
    5 ms tick and 0.5 KiB for the 40 ms tick: about 2.8 KiB together, so 4 KiB. */
-__stack_size = 4K;
+__stack_size = 5K;
 
 /* The budgets (docs/targets.md): the link fails beyond them. */
 __flash_budget = 64K;

@@ -36,11 +36,15 @@ struct HangRecord {
   std::uint32_t marker;
   std::uint32_t hang_at_ticks_lo;
   std::uint32_t nmi_after_us;
+  std::uint32_t outputs_after_nmi;  // the pins as the NMI handler left them
+  std::uint32_t dac_after_nmi;
+  std::uint32_t nmi_seen;
 };
 constexpr std::uint32_t kHangMarker = 0x4A4E4721U;
 
 // NOLINTBEGIN(cppcoreguidelines-avoid-non-const-global-variables)
 FreeRunningClock* probe_clock = nullptr;
+PinImage* probe_pins = nullptr;
 Interval speed_fires;
 Interval load_fires;
 [[gnu::section(".noinit")]] HangRecord hang;
@@ -64,7 +68,11 @@ bool within(const Interval& i, std::uint64_t period_us, std::uint64_t tolerance_
 }
 
 void hang_forever() {
-  hang = {kHangMarker, static_cast<std::uint32_t>(probe_clock->ticks()), 0U};
+  // The drive as the cut would have it: forward, computer selected, a current demanded.
+  // The watchdog's NMI must take all of it away.
+  probe_pins->output_levels = 0x05U;
+  probe_pins->analog_out = 3000U;
+  hang = {kHangMarker, static_cast<std::uint32_t>(probe_clock->ticks()), 0U, 0xFFU, 0U, 0U};
   for (;;) {
     asm volatile("" ::: "memory");
   }
@@ -87,29 +95,32 @@ void load_probe() {
 }  // namespace
 
 void at_boot(pil::ResetCause cause, const PinImage& pins) {
-  if (kCheck == kPeriods || cause == pil::ResetCause::power_on) {
+  const bool second_boot = hang.marker == kHangMarker;
+  if (kCheck == kPeriods || (cause == pil::ResetCause::power_on && !second_boot)) {
     hang.marker = 0U;
-    return;
+    return;  // the first boot: the hang comes later
   }
-  // After the reset: the cause must be the watchdog, within its budget, and the pins at
-  // their reset levels (drive off, backup selected) before the firmware starts.
-  char line[160];
-  const bool recorded = hang.marker == kHangMarker;
-  (void)std::snprintf(
-      line, sizeof line,
-      "after reset: cause %s, watchdog interrupt %lu us after the hang, outputs 0x%x\n",
-      name(cause), static_cast<unsigned long>(hang.nmi_after_us),
-      static_cast<unsigned>(pins.output_levels));
+  // After the reset: the cause must be the watchdog's, within its budget; the NMI must
+  // have dropped every output and the demand; and this boot starts from reset levels.
+  char line[200];
+  (void)std::snprintf(line, sizeof line,
+                      "after reset: cause %s, watchdog interrupt %lu us after the hang, "
+                      "outputs 0x%lx and DAC %lu after it, 0x%x at boot\n",
+                      name(cause), static_cast<unsigned long>(hang.nmi_after_us),
+                      static_cast<unsigned long>(hang.outputs_after_nmi),
+                      static_cast<unsigned long>(hang.dac_after_nmi),
+                      static_cast<unsigned>(pins.output_levels));
   cortex_m::semihosting::write(line);
-  const bool ok = cause == pil::ResetCause::watchdog && recorded &&
-                  hang.nmi_after_us <= kWatchdogBudgetUs && pins.output_levels == 0U &&
-                  pins.analog_out == 0U;
+  const bool ok = cause == pil::ResetCause::watchdog && second_boot && hang.nmi_seen == 1U &&
+                  hang.nmi_after_us <= kWatchdogBudgetUs && hang.outputs_after_nmi == 0U &&
+                  hang.dac_after_nmi == kDriveReferenceZeroCounts && pins.output_levels == 0U;
   hang.marker = 0U;
   cortex_m::semihosting::exit(ok ? 0 : 1);
 }
 
-void install(CmsdkTimer& speed, CmsdkTimer& load, FreeRunningClock& clock) {
+void install(CmsdkTimer& speed, CmsdkTimer& load, FreeRunningClock& clock, PinImage& pins) {
   probe_clock = &clock;
+  probe_pins = &pins;
   speed.set_probe(speed_probe);
   load.set_probe(load_probe);
 }
@@ -127,10 +138,13 @@ void in_main_loop(const firmware::FastStatus& status) {
   cortex_m::semihosting::exit(ok ? 0 : 1);
 }
 
-void on_watchdog_interrupt(FreeRunningClock& clock) {
+void on_watchdog_interrupt(FreeRunningClock& clock, const PinImage& pins) {
   if (hang.marker == kHangMarker) {
     const auto since = static_cast<std::uint32_t>(clock.ticks()) - hang.hang_at_ticks_lo;
     hang.nmi_after_us = static_cast<std::uint32_t>(since / kTicksPerUs);
+    hang.outputs_after_nmi = pins.output_levels;
+    hang.dac_after_nmi = pins.analog_out;
+    ++hang.nmi_seen;
   }
 }
 

@@ -55,12 +55,20 @@ int run_all_tests() {
     current_failed = false;
     {
       const std::unique_ptr<Test> test(e.factory());
-      test->TestBody();
+      test->SetUp();
+      if (!current_failed) {
+        test->TestBody();
+      }
+      test->TearDown();
     }
     std::printf("%s %s.%s\n", current_failed ? "[  FAILED  ]" : "[       OK ]", e.suite, e.name);
     failed += current_failed ? 1 : 0;
   }
   std::printf("[==========] %d tests, %d failed.\n", registered, failed);
+  if (registered == 0) {
+    std::printf("no tests registered: an image without tests is a broken build\n");
+    return 101;
+  }
   return failed > 100 ? 100 : failed;
 }
 

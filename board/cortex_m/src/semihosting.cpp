@@ -5,11 +5,9 @@
 namespace board::cortex_m::semihosting {
 namespace {
 
-constexpr std::uint32_t kSysWrite = 0x05;
 constexpr std::uint32_t kSysWrite0 = 0x04;
 constexpr std::uint32_t kSysExitExtended = 0x20;
 constexpr std::uint32_t kApplicationExit = 0x20026;  // ADP_Stopped_ApplicationExit
-constexpr std::uint32_t kStdout = 1;                 // QEMU's handle for the console
 
 std::uint32_t call(std::uint32_t operation, const void* argument) {
   register std::uint32_t r0 asm("r0") = operation;
@@ -22,14 +20,6 @@ std::uint32_t call(std::uint32_t operation, const void* argument) {
 
 void write(const char* text) {
   call(kSysWrite0, text);
-}
-
-void write(const char* text, std::size_t length) {
-  // The host reads the block as three 32-bit words: the text's address is one.
-  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-reinterpret-cast)
-  const auto address = static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(text));
-  const std::uint32_t block[3] = {kStdout, address, static_cast<std::uint32_t>(length)};
-  call(kSysWrite, block);
 }
 
 void exit(int code) {

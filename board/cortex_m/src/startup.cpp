@@ -8,11 +8,12 @@
 // NOLINTBEGIN(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): the names are
 // the linker script's.
 extern "C" {
-extern std::uint32_t __data_load;
-extern std::uint32_t __data_start;
-extern std::uint32_t __data_end;
-extern std::uint32_t __bss_start;
-extern std::uint32_t __bss_end;
+// Arrays, so that walking from start to end stays within one object.
+extern std::uint32_t __data_load[];
+extern std::uint32_t __data_start[];
+extern std::uint32_t __data_end[];
+extern std::uint32_t __bss_start[];
+extern std::uint32_t __bss_end[];
 using Constructor = void (*)();
 extern Constructor __init_array_start[];
 extern Constructor __init_array_end[];
@@ -40,13 +41,14 @@ std::uint32_t last_unexpected_exception() {
 extern "C" void reset_handler() {
   // Before anything the compiler might turn into a floating-point instruction.
   board::cortex_m::enable_fpu();
-  // Word loops over linker symbols: the C library's memcpy may not be linked.
+  // Word loops over the linker's symbols (GCC may make them memcpy and memset calls;
+  // neither touches .data or .bss).
   // NOLINTBEGIN(cppcoreguidelines-pro-bounds-pointer-arithmetic)
-  const std::uint32_t* from = &__data_load;
-  for (std::uint32_t* to = &__data_start; to < &__data_end; ++to, ++from) {
+  const std::uint32_t* from = __data_load;
+  for (std::uint32_t* to = __data_start; to < __data_end; ++to, ++from) {
     *to = *from;
   }
-  for (std::uint32_t* to = &__bss_start; to < &__bss_end; ++to) {
+  for (std::uint32_t* to = __bss_start; to < __bss_end; ++to) {
     *to = 0U;
   }
   for (Constructor* c = __init_array_start; c < __init_array_end; ++c) {

@@ -32,6 +32,7 @@ void LockstepTimer::fire() {
   const std::uint32_t before = cortex_m::systick_now();
   callback_();
   last_cost_ = cortex_m::systick_elapsed(before, cortex_m::systick_now());
+  ++fires_;
 }
 
 hal::Status LockstepWatchdog::do_start(hal::Duration timeout) {

@@ -46,9 +46,9 @@ extern "C" void mps2_nmi() {
   // The watchdog's first expiry: the loops are stuck. Drop the outputs, note why, and
   // reset now (the hardware's second expiry is the backstop).
   pins.output_levels = 0;
-  pins.analog_out = 0;
+  pins.analog_out = kDriveReferenceZeroCounts;
   record_reset_cause(pil::ResetCause::watchdog);
-  board::mps2::checks::on_watchdog_interrupt(clock);
+  board::mps2::checks::on_watchdog_interrupt(clock, pins);
   board::cortex_m::system_reset();
 }
 extern "C" void saw_after_main(int result) {
@@ -56,13 +56,30 @@ extern "C" void saw_after_main(int result) {
 }
 
 extern "C" int saw_main() {
-  const pil::ResetCause cause = take_reset_cause();
+  std::uint32_t exception = 0;
+  const pil::ResetCause cause = take_reset_cause(exception);
   board::cortex_m::systick_start_free_running();
   clock.start();
   operator_uart.start(kOperatorLinkBaud, kUart0RxIrq, true);
-  operator_uart.write_blocking("BOOT saw-mps2 reset=");
-  operator_uart.write_blocking(name(cause));
-  operator_uart.write_blocking("\n");
+  // "BOOT saw-mps2 reset=<cause> exception=<number>": before the firmware owns the link.
+  char number[12] = {};
+  std::size_t digits = 0;
+  for (std::uint32_t e = exception; digits == 0 || e != 0U; e /= 10U) {
+    number[digits++] = static_cast<char>('0' + e % 10U);
+  }
+  char line[64] = "BOOT saw-mps2 reset=";
+  std::size_t at = 20;
+  for (const char* c = name(cause); *c != '\0'; ++c) {
+    line[at++] = *c;
+  }
+  for (const char* c = " exception="; *c != '\0'; ++c) {
+    line[at++] = *c;
+  }
+  while (digits > 0) {
+    line[at++] = number[--digits];
+  }
+  line[at] = '\n';
+  operator_uart.write_blocking(line);
 
   static ImageAnalogInput saw_current(pins, 0);
   static ImageAnalogInput tachometer(pins, 1);
@@ -85,7 +102,7 @@ extern "C" int saw_main() {
   static firmware::Firmware fw(io, scaling, production_log);
 
   board::mps2::checks::at_boot(cause, pins);
-  board::mps2::checks::install(speed_timer, load_timer, clock);
+  board::mps2::checks::install(speed_timer, load_timer, clock, pins);
   if (fw.start() != hal::Status::ok) {
     return 1;
   }

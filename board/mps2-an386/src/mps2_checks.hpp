@@ -31,17 +31,19 @@ inline constexpr int kHangLoad = 3;
 
 #if SAW_MPS2_CHECK == 0
 inline void at_boot(pil::ResetCause /*cause*/, const PinImage& /*pins*/) {}
-inline void install(CmsdkTimer& /*speed*/, CmsdkTimer& /*load*/, FreeRunningClock& /*clock*/) {}
+inline void install(CmsdkTimer& /*speed*/, CmsdkTimer& /*load*/, FreeRunningClock& /*clock*/,
+                    PinImage& /*pins*/) {}
 inline void in_main_loop(const firmware::FastStatus& /*status*/) {}
-inline void on_watchdog_interrupt(FreeRunningClock& /*clock*/) {}
+inline void on_watchdog_interrupt(FreeRunningClock& /*clock*/, const PinImage& /*pins*/) {}
 [[noreturn]] inline void after_main(int /*result*/) {
   cortex_m::system_reset();
 }
 #else
 void at_boot(pil::ResetCause cause, const PinImage& pins);
-void install(CmsdkTimer& speed, CmsdkTimer& load, FreeRunningClock& clock);
+void install(CmsdkTimer& speed, CmsdkTimer& load, FreeRunningClock& clock, PinImage& pins);
 void in_main_loop(const firmware::FastStatus& status);
-void on_watchdog_interrupt(FreeRunningClock& clock);
+// After the NMI handler has dropped the outputs: what it left them at, kept for the next boot.
+void on_watchdog_interrupt(FreeRunningClock& clock, const PinImage& pins);
 [[noreturn]] inline void after_main(int result) {
   cortex_m::semihosting::exit(result);
 }

@@ -45,7 +45,7 @@ void send(const pil::Frame& frame) {
 
 void safe_outputs() {
   pins.output_levels = 0;  // every opto output de-energised: drive off, backup selected
-  pins.analog_out = 0;
+  pins.analog_out = kDriveReferenceZeroCounts;
 }
 
 }  // namespace
@@ -67,8 +67,8 @@ extern "C" void saw_after_main(int /*result*/) {
 }
 
 extern "C" int saw_main() {
-  const pil::ResetCause cause = take_reset_cause();
-  const std::uint32_t exception = board::cortex_m::last_unexpected_exception();
+  std::uint32_t exception = 0;
+  const pil::ResetCause cause = take_reset_cause(exception);
   board::cortex_m::systick_start_free_running();
   bench_link.start(kBenchLinkBaud, kUart1RxIrq, false);
 
@@ -92,7 +92,8 @@ extern "C" int saw_main() {
   static const firmware::Scaling scaling{kSawCurrentScaling, kTachometerScaling,
                                          kArmatureCurrentScaling, kDriveReferenceScaling};
   static firmware::Firmware fw(io, scaling, production_log);
-  fw.start();
+  // A firmware that did not start runs no ticks: every frame gets a nak saying so.
+  const bool started = fw.start() == hal::Status::ok;
 
   CmsdkWatchdog backstop;
   backstop.start(kBackstopTimeout);
@@ -101,7 +102,10 @@ extern "C" int saw_main() {
 
   pil::Decoder decoder;
   std::uint32_t expected = 1;
-  pil::LinkError failed = pil::LinkError::none;
+  pil::LinkError failed = started ? pil::LinkError::none : pil::LinkError::not_started;
+  if (!started) {
+    safe_outputs();
+  }
   for (;;) {
     backstop.service();
     bench_link.service_receive();
@@ -146,10 +150,11 @@ extern "C" int saw_main() {
     // tick, as on the host bench and on a real board.
     fw.background();
     speed_timer.trigger();
-    const bool load_tick = expected % static_cast<std::uint32_t>(kTicksPerLoadTick) == 0U;
-    if (load_tick) {
+    const std::uint32_t load_fires = load_timer.fires();
+    if (expected % static_cast<std::uint32_t>(kTicksPerLoadTick) == 0U) {
       load_timer.trigger();
     }
+    const bool load_tick = load_timer.fires() != load_fires;  // it really ran
     if (watchdog.expired()) {
       record_reset_cause(pil::ResetCause::watchdog);
       board::cortex_m::system_reset();

@@ -1,5 +1,7 @@
 #include "board/mps2/reset_cause.hpp"
 
+#include "board/cortex_m/startup.hpp"
+
 namespace board::mps2 {
 namespace {
 constexpr std::uint32_t kRecordMarker = 0x5EC0A5E5U;
@@ -10,12 +12,15 @@ struct Record {
 [[gnu::section(".noinit")]] Record record;  // NOLINT: must survive the reset, so global
 }  // namespace
 
-pil::ResetCause take_reset_cause() {
-  const bool valid = record.marker == kRecordMarker && record.cause <= 3U;
-  const pil::ResetCause cause =
-      valid ? static_cast<pil::ResetCause>(record.cause) : pil::ResetCause::power_on;
+pil::ResetCause take_reset_cause(std::uint32_t& exception) {
+  exception = cortex_m::last_unexpected_exception();
+  const bool valid = record.marker == kRecordMarker &&
+                     record.cause <= static_cast<std::uint32_t>(pil::ResetCause::fault);
   record.marker = 0U;
-  return cause;
+  if (exception != 0U) {
+    return pil::ResetCause::fault;
+  }
+  return valid ? static_cast<pil::ResetCause>(record.cause) : pil::ResetCause::power_on;
 }
 
 void record_reset_cause(pil::ResetCause cause) {
@@ -31,8 +36,6 @@ const char* name(pil::ResetCause cause) {
       return "watchdog";
     case pil::ResetCause::fault:
       return "fault";
-    case pil::ResetCause::link_error:
-      return "link-error";
   }
   return "?";
 }

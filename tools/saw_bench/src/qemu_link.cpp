@@ -81,7 +81,9 @@ bool QemuLink::start(const QemuOptions& o) {
   reply_timeout_ms_ = o.reply_timeout_ms;
   std::array<int, 2> down{};
   std::array<int, 2> up{};
-  if (pipe(down.data()) != 0 || pipe(up.data()) != 0) {
+  // Close-on-exec: with links on several threads, another link's QEMU must not inherit
+  // this one's pipe ends (a dead QEMU would then never read as end of file).
+  if (pipe2(down.data(), O_CLOEXEC) != 0 || pipe2(up.data(), O_CLOEXEC) != 0) {
     return fail("pipe: " + std::to_string(errno));
   }
   const std::string limit = std::to_string(o.timeout_s);
@@ -96,6 +98,13 @@ bool QemuLink::start(const QemuOptions& o) {
   stderr_path_ = (std::filesystem::temp_directory_path() /
                   ("saw-qemu-" + std::to_string(getpid()) + "-" + std::to_string(links++) + ".log"))
                      .string();
+  // Built before fork: the child of a threaded process may not allocate.
+  std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
+  for (auto& a : args) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
   pid_ = fork();
   if (pid_ < 0) {
     return fail("fork: " + std::to_string(errno));
@@ -112,12 +121,6 @@ bool QemuLink::start(const QemuOptions& o) {
     close(down[1]);
     close(up[0]);
     close(up[1]);
-    std::vector<char*> argv;
-    argv.reserve(args.size() + 1);
-    for (auto& a : args) {
-      argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
     execvp(argv[0], argv.data());
     _exit(127);
   }
@@ -158,6 +161,12 @@ bool QemuLink::receive(pil::Frame& frame) {
     if (pending_at_ == pending_end_) {
       pollfd p{from_board_, POLLIN, 0};
       const int ready = poll(&p, 1, reply_timeout_ms_);
+      if (ready < 0 && errno == EINTR) {
+        continue;
+      }
+      if (ready < 0) {
+        return fail("poll on the board's link: " + std::to_string(errno));
+      }
       if (ready == 0) {
         return fail("no frame from the board in " + std::to_string(reply_timeout_ms_) + " ms");
       }

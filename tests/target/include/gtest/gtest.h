@@ -43,6 +43,9 @@ std::string print(const T& value) {
     std::snprintf(buffer, sizeof buffer, "%lld", static_cast<long long>(value));
   } else if constexpr (std::is_integral_v<T>) {
     std::snprintf(buffer, sizeof buffer, "%llu", static_cast<unsigned long long>(value));
+  } else if constexpr (std::is_convertible_v<const T&, const char*>) {
+    const char* text = value;
+    return text != nullptr ? std::string(text) : std::string("(null)");
   } else if constexpr (std::is_convertible_v<const T&, std::string>) {
     return std::string(value);
   } else if constexpr (std::is_pointer_v<T>) {
@@ -116,6 +119,8 @@ class Test {
   Test(const Test&) = delete;
   Test& operator=(const Test&) = delete;
   virtual ~Test() = default;
+  virtual void SetUp() {}
+  virtual void TearDown() {}
   virtual void TestBody() = 0;
   template <typename T>
   static void RecordProperty(const std::string& key, const T& value) {

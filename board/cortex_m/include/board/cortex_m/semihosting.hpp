@@ -7,8 +7,8 @@
 
 namespace board::cortex_m::semihosting {
 
+// A NUL-terminated text to the host's console (SYS_WRITE0: needs no open handle).
 void write(const char* text);
-void write(const char* text, std::size_t length);
 [[noreturn]] void exit(int code);
 
 }  // namespace board::cortex_m::semihosting

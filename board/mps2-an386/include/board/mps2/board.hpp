@@ -108,5 +108,10 @@ inline constexpr hal::Polarity kInputPolarity[] = {
     hal::Polarity::active_low,   // reverse limit (NC)
 };
 inline constexpr hal::Level kOutputResetLevel = hal::Level::low;
+// The DAC count of zero current: what a software safe state writes (0 counts, the
+// converter's reset value, is -100 A, kept off the drive only by the select relay).
+inline constexpr hal::Counts kDriveReferenceZeroCounts = 2048;
+static_assert(kDriveReferenceScaling.to_counts(0.0F) == kDriveReferenceZeroCounts,
+              "mid-scale is zero current");
 
 }  // namespace board::mps2

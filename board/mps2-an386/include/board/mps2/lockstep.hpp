@@ -20,6 +20,7 @@ class LockstepTimer final : public hal::PeriodicTimer {
   void fire();
   bool running() const { return running_; }
   std::uint32_t last_cost() const { return last_cost_; }
+  std::uint32_t fires() const { return fires_; }
 
  private:
   hal::Status do_start(hal::Duration period, hal::Callback callback) override;
@@ -30,6 +31,7 @@ class LockstepTimer final : public hal::PeriodicTimer {
   hal::Callback callback_{};
   bool running_ = false;
   std::uint32_t last_cost_ = 0;
+  std::uint32_t fires_ = 0;
 };
 
 class LockstepClock final : public hal::Clock {
@@ -42,7 +44,7 @@ class LockstepClock final : public hal::Clock {
 };
 
 // Expires when bench time passes the timeout without a service; the frame loop then
-// resets the board through the hardware watchdog path.
+// records the cause and resets the board.
 class LockstepWatchdog final : public hal::Watchdog {
  public:
   explicit LockstepWatchdog(hal::Clock& clock) : clock_(clock) {}

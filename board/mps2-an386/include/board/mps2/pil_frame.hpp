@@ -40,6 +40,7 @@ enum class LinkError : std::uint8_t {
   bad_sequence = 3,
   bad_type = 4,
   bad_payload = 5,
+  not_started = 6,  // the firmware did not start: the board runs no ticks
 };
 
 struct Frame {
@@ -77,7 +78,8 @@ struct HelloPayload {
   std::uint8_t reset_cause = 0;  // ResetCause
   std::uint32_t unexpected_exception = 0;
 };
-enum class ResetCause : std::uint8_t { power_on = 0, watchdog = 1, fault = 2, link_error = 3 };
+// fault: an unexpected exception (its number is in the hello) reset the board.
+enum class ResetCause : std::uint8_t { power_on = 0, watchdog = 1, fault = 2 };
 
 struct NakPayload {
   LinkError error = LinkError::none;

@@ -1,6 +1,7 @@
-// Why the board last reset. The chip has no reset-cause register, so the handlers that
-// lead to a reset (the watchdog's NMI, an unexpected exception, a PIL link error) write
-// it into .noinit RAM first, and the next boot reads and clears it.
+// Why the board last reset. The chip has no reset-cause register, so the watchdog's NMI
+// writes it into .noinit RAM before it resets, and the next boot reads and clears it. An
+// unexpected exception keeps its own record (board/cortex_m/startup.cpp), which
+// take_reset_cause() also reads.
 #pragma once
 
 #include <cstdint>
@@ -9,8 +10,9 @@
 
 namespace board::mps2 {
 
-// Read once at boot: the cause recorded before the reset, or power_on.
-pil::ResetCause take_reset_cause();
+// Read once at boot: the cause recorded before the reset, or power_on. `exception` gets
+// the number of the unexpected exception that reset the board (0 if none).
+pil::ResetCause take_reset_cause(std::uint32_t& exception);
 void record_reset_cause(pil::ResetCause cause);
 const char* name(pil::ResetCause cause);
 
