@@ -131,9 +131,9 @@ void Firmware::background() {
   if (window_box_.read(snapshot, window_sequence)) {
     bg_window_ = snapshot;
   }
-  FastStatus status{};
-  if (status_box_.read(status, window_sequence)) {
-    bg_status_ = status;
+  FastStatus fast_status{};
+  if (status_box_.read(fast_status, window_sequence)) {
+    bg_status_ = fast_status;
   }
   CommandReply reply{};
   while (replies_.pop(reply)) {

@@ -61,14 +61,14 @@ hal::Status Firmware::start() {
   cycle_.command(CycleCommand::to_backup, false);
   load_box_.publish({0.0F, false, false, false, 0U, 0U});
 
-  hal::Status status = io_.watchdog.start(kWatchdogTimeout);
-  if (status == hal::Status::ok) {
-    status = io_.speed_timer.start(kSpeedPeriod, {on_speed_timer, this});
+  hal::Status result = io_.watchdog.start(kWatchdogTimeout);
+  if (result == hal::Status::ok) {
+    result = io_.speed_timer.start(kSpeedPeriod, {on_speed_timer, this});
   }
-  if (status == hal::Status::ok) {
-    status = io_.load_timer.start(kLoadPeriod, {on_load_timer, this});
+  if (result == hal::Status::ok) {
+    result = io_.load_timer.start(kLoadPeriod, {on_load_timer, this});
   }
-  return status;
+  return result;
 }
 
 }  // namespace firmware

@@ -107,9 +107,9 @@ StoreOutcome ParameterStorage::save(const Config& config) {
     return StoreOutcome::unavailable;
   }
   const std::size_t target = newest_sector_ == 0 ? 1U : 0U;
-  const std::uint32_t sequence = sequence_ + 1U;
+  const std::uint32_t next_sequence = sequence_ + 1U;
   std::uint8_t record[kRecordBytes];
-  encode(config, sequence, record);
+  encode(config, next_sequence, record);
   const std::size_t base = target * store_.sector_size();
   // Payload first, header last: a header only ever describes a complete payload.
   if (store_.erase_sector(target) != hal::Status::ok ||
@@ -128,7 +128,7 @@ StoreOutcome ParameterStorage::save(const Config& config) {
     }
   }
   newest_sector_ = static_cast<int>(target);
-  sequence_ = sequence;
+  sequence_ = next_sequence;
   return StoreOutcome::saved;
 }
 

@@ -45,12 +45,17 @@ extern "C" void reset_handler() {
   // neither touches .data or .bss).
   // NOLINTBEGIN(cppcoreguidelines-pro-bounds-pointer-arithmetic)
   const std::uint32_t* from = __data_load;
+  // Each start and end pair bounds one section of the linker's (comparePointers cannot
+  // know that).
+  // cppcheck-suppress comparePointers
   for (std::uint32_t* to = __data_start; to < __data_end; ++to, ++from) {
     *to = *from;
   }
+  // cppcheck-suppress comparePointers
   for (std::uint32_t* to = __bss_start; to < __bss_end; ++to) {
     *to = 0U;
   }
+  // cppcheck-suppress comparePointers
   for (Constructor* c = __init_array_start; c < __init_array_end; ++c) {
     (*c)();
   }

@@ -74,6 +74,7 @@ void SimBoard::advance(hal::Duration duration) {
     clock_.advance(kPlantStep);
     watchdog_.check();
     // Interrupts at this instant, the higher priority first.
+    // cppcheck-suppress constVariable ; the timers fire, so they cannot be const
     SimTimer* const by_priority[] = {&speed_timer_, &load_timer_};
     static_assert(kSpeedLoopPriority < kLoadLoopPriority, "the 5 ms timer goes first");
     for (SimTimer* timer : by_priority) {

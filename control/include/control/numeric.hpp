@@ -115,6 +115,7 @@ constexpr Scalar log(Scalar x) {
   constexpr auto kSqrt2 = static_cast<Scalar>(1.41421356237309504880168872420969808L);
   if (mantissa > kSqrt2) {
     mantissa *= Scalar{0.5};
+    // cppcheck-suppress unreadVariable ; read by the return below (a cppcheck 2.10 false positive)
     ++exponent;
   }
   // log(m) = 2 atanh(s), s = (m - 1) / (m + 1), |s| <= 0.172.

@@ -34,6 +34,7 @@ struct PidParameters {
 template <Real Scalar>
 constexpr PidParameters<Scalar> to_parameters(const PidCoefficients<Scalar>& c,
                                               Scalar sample_period_s) {
+  // cppcheck-suppress redundantAssignment ; nothing is assigned here (cppcheck 2.10 false positive)
   const Scalar kp = -(c.p1 + Scalar{2} * c.p2);
   const Scalar integral_gain = c.p0 + c.p1 + c.p2;  // Kp T / T_I
   const Scalar derivative_time_s = kp != Scalar{0} ? c.p2 * sample_period_s / kp : Scalar{0};

@@ -61,19 +61,20 @@ class ForgettingRls {
         control::abs(output) > kMaxInput) {
       return {estimate_, covariance_, Scalar{0}, RlsStepResult::rejected};
     }
-    const Scalar innovation = output - regressor * estimate_;
+    const Scalar step_innovation = output - regressor * estimate_;
     const Scalar denominator =
         forgetting_factor * forgetting_factor + covariance_ * regressor * regressor;
-    Scalar covariance = covariance_ / denominator;
-    const Scalar estimate = estimate_ + covariance * regressor * innovation;
-    if (!is_finite(innovation) || !is_finite(covariance) || !is_finite(estimate)) {
+    Scalar next_covariance = covariance_ / denominator;
+    const Scalar next_estimate = estimate_ + next_covariance * regressor * step_innovation;
+    if (!is_finite(step_innovation) || !is_finite(next_covariance) || !is_finite(next_estimate)) {
       return {estimate_, covariance_, Scalar{0}, RlsStepResult::rejected};
     }
-    const Scalar bounded = control::clamp(covariance, bounds.covariance_min, bounds.covariance_max);
+    const Scalar bounded =
+        control::clamp(next_covariance, bounds.covariance_min, bounds.covariance_max);
     const RlsStepResult result =
-        bounded != covariance ? RlsStepResult::covariance_bounded : RlsStepResult::ok;
-    covariance = bounded;
-    return {estimate, covariance, innovation, result};
+        bounded != next_covariance ? RlsStepResult::covariance_bounded : RlsStepResult::ok;
+    next_covariance = bounded;
+    return {next_estimate, next_covariance, step_innovation, result};
   }
 
   constexpr void commit(const Proposal& p) {

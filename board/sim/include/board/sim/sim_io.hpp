@@ -24,10 +24,10 @@ class SimDigitalOutput final : public hal::DigitalOutput {
 
  private:
   hal::Status do_set_state(hal::State state) override {
-    const hal::Level level = hal::to_level(state, polarity_);
-    if (level != level_) {
-      level_ = level;
-      log_.record({clock_.now(), id_, level, 0});
+    const hal::Level new_level = hal::to_level(state, polarity_);
+    if (new_level != level_) {
+      level_ = new_level;
+      log_.record({clock_.now(), id_, new_level, 0});
     }
     return hal::Status::ok;
   }
