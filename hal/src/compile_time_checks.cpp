@@ -32,10 +32,3 @@ static_assert(kBipolar.to_physical(2048) == 0.0F);
 
 }  // namespace
 }  // namespace hal
-
-// The two converter wirings, at their ends and their zero.
-static_assert(hal::bipolar(100.0F, 4095).to_counts(0.0F) == 2048, "bipolar zero at mid-scale");
-static_assert(hal::bipolar(100.0F, 4095).to_physical(0) == -100.0F,
-              "bipolar bottom is -full scale");
-static_assert(hal::unipolar(80.0F, 4095).to_physical(4095) == 80.0F, "unipolar top is full scale");
-static_assert(hal::unipolar(80.0F, 4095).to_physical(0) == 0.0F, "unipolar bottom is zero");

@@ -45,18 +45,6 @@ struct AnalogScaling {
   }
 };
 
-// The two wirings of a converter with `max_counts` (2^n - 1) steps. Unipolar: 0 at count
-// 0, `full_scale` at the top. Bipolar: zero at mid-scale, (max_counts + 1) / 2; +full
-// scale is one count beyond the top.
-constexpr AnalogScaling unipolar(float full_scale, Counts max_counts) {
-  return {0.0F, full_scale / static_cast<float>(max_counts), max_counts};
-}
-constexpr AnalogScaling bipolar(float full_scale, Counts max_counts) {
-  const float zero_counts = static_cast<float>((max_counts + 1U) / 2U);
-  const float per_count = full_scale / zero_counts;
-  return {-zero_counts * per_count, per_count, max_counts};
-}
-
 class AnalogInput {
  public:
   // One conversion, in counts. Fails if the converter is not running or times out.

@@ -7,13 +7,45 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "board/cortex_m/byte_ring.hpp"
 #include "board/mps2/board.hpp"
 #include "hal/services.hpp"
 
 namespace board::mps2 {
 
-using cortex_m::ByteRing;
+// A single-producer single-consumer byte ring: the receive interrupt fills it, the
+// main loop empties it (and the other way round for transmission).
+template <std::size_t N>
+class ByteRing {
+  static_assert((N & (N - 1U)) == 0U, "a power of two, so the indices wrap by masking");
+
+ public:
+  bool push(std::uint8_t b) {
+    const std::uint32_t head = head_.load(std::memory_order_relaxed);
+    if (head - tail_.load(std::memory_order_acquire) >= N) {
+      return false;
+    }
+    bytes_[head & (N - 1U)] = b;
+    head_.store(head + 1U, std::memory_order_release);
+    return true;
+  }
+  bool pop(std::uint8_t& b) {
+    const std::uint32_t tail = tail_.load(std::memory_order_relaxed);
+    if (head_.load(std::memory_order_acquire) == tail) {
+      return false;
+    }
+    b = bytes_[tail & (N - 1U)];
+    tail_.store(tail + 1U, std::memory_order_release);
+    return true;
+  }
+  std::size_t size() const {
+    return head_.load(std::memory_order_acquire) - tail_.load(std::memory_order_acquire);
+  }
+
+ private:
+  std::uint8_t bytes_[N] = {};
+  std::atomic<std::uint32_t> head_{0};
+  std::atomic<std::uint32_t> tail_{0};
+};
 
 // CMSDK UART: a one-byte receive holding register, drained by its receive interrupt
 // (or by polling, on the bench link) into a ring. Transmission writes what the

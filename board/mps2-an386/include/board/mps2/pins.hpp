@@ -7,7 +7,6 @@
 #include <cstdint>
 
 #include "board/mps2/board.hpp"
-#include "firmware/io.hpp"
 #include "hal/analog.hpp"
 #include "hal/digital.hpp"
 
@@ -76,34 +75,5 @@ class ImageDigitalOutput final : public hal::DigitalOutput {
   PinImage& image_;
   unsigned bit_;
 };
-
-// Every pin of the image as the HAL the firmware takes: both images' composition roots
-// wire the same pins, and differ in their clock, timers, link and watchdog.
-class PinWiring {
- public:
-  explicit PinWiring(PinImage& pins) : pins_(pins) {}
-  firmware::Io io(hal::Clock& clock, hal::PeriodicTimer& speed_timer,
-                  hal::PeriodicTimer& load_timer, hal::SerialPort& link, hal::Watchdog& watchdog,
-                  hal::ParameterStore& store) {
-    return {saw_current_, tachometer_, armature_current_, drive_reference_, outputs_[0],
-            outputs_[1],  outputs_[2], outputs_[3],       inputs_[0],       inputs_[1],
-            inputs_[2],   inputs_[3],  inputs_[4],        inputs_[5],       inputs_[6],
-            inputs_[7],   clock,       speed_timer,       load_timer,       link,
-            watchdog,     store};
-  }
-
- private:
-  PinImage& pins_;
-  ImageAnalogInput saw_current_{pins_, 0};
-  ImageAnalogInput tachometer_{pins_, 1};
-  ImageAnalogInput armature_current_{pins_, 2};
-  ImageAnalogOutput drive_reference_{pins_};
-  ImageDigitalOutput outputs_[4] = {{pins_, 0}, {pins_, 1}, {pins_, 2}, {pins_, 3}};
-  ImageDigitalInput inputs_[8] = {{pins_, 0}, {pins_, 1}, {pins_, 2}, {pins_, 3},
-                                  {pins_, 4}, {pins_, 5}, {pins_, 6}, {pins_, 7}};
-};
-
-inline constexpr firmware::Scaling kScaling{kSawCurrentScaling, kTachometerScaling,
-                                            kArmatureCurrentScaling, kDriveReferenceScaling};
 
 }  // namespace board::mps2
