@@ -5,6 +5,7 @@ add_library(firmware STATIC
   src/config.cpp
   src/cycle.cpp
   src/firmware.cpp
+  src/interlock.cpp
   src/load_loop.cpp
   src/motion.cpp
   src/operator_commands.cpp
@@ -15,4 +16,4 @@ add_library(firmware STATIC
 target_include_directories(firmware PUBLIC include)
 target_link_libraries(firmware PUBLIC hal control identification)
 saw_firmware_library(firmware)
-saw_hot_path(firmware SOURCES src/speed_loop.cpp src/load_loop.cpp src/cycle.cpp src/motion.cpp)
+saw_hot_path(firmware SOURCES src/speed_loop.cpp src/load_loop.cpp src/cycle.cpp src/motion.cpp src/interlock.cpp)

@@ -292,7 +292,11 @@ void CarriageCycle::step_return(const CycleInputs& in, const Config& c, bool sti
   const float to_cam = in.position_m - (cam_m + c.cam_half_width_m) - lag_m;
   const float profile = approach_speed_rpm(to_cam, rpm_from_m_min(c.creep_feed_m_min, k1),
                                            c.acceleration_m_s2 / k1, k1);
-  out.target_rpm = -control::min(rpm_from_m_min(c.return_feed_m_min, k1), profile);
+  // Where the odometry cannot be trusted (a tachometer fault), the cam is sought at the
+  // entry feed, from which the carriage stops within the cam's window.
+  const float cap_m_min = in.position_trusted ? c.return_feed_m_min
+                                              : control::min(c.entry_feed_m_min, kEntryFeedCapMMin);
+  out.target_rpm = -control::min(rpm_from_m_min(cap_m_min, k1), profile);
 }
 
 CycleOutputs CarriageCycle::step(const CycleInputs& in, const Config& c, float dt_s) {

@@ -1,18 +1,15 @@
 // The 40 ms tick: the saw current over the last eight 5 ms samples, identification,
-// self-tuning, the load-current PID, slow supervision, telemetry and the watchdog.
+// self-tuning, the load-current PID, slow supervision (supervisor.cpp), telemetry and the watchdog.
+#include <limits>
+
 #include "control/numeric.hpp"
 #include "firmware/firmware.hpp"
+#include "supervisor.hpp"
 
 namespace firmware {
 namespace {
 
 constexpr float kDt = kLoadPeriod.as_seconds();
-
-bool is_active(CycleState s) {
-  return s == CycleState::approach || s == CycleState::entry || s == CycleState::cut ||
-         s == CycleState::tail_stop || s == CycleState::return_to_entry ||
-         s == CycleState::return_to_loading || s == CycleState::hold;
-}
 
 // The blade is surely out of the wood, and the saw turns: the current is its no-load.
 bool idling(CycleState s) {
@@ -50,7 +47,7 @@ void Firmware::adopt_config_for_load() {
     return;
   }
   load_config_seq_ = config_box_.sequence();
-  load_config_ = config_box_.read().config;
+  load_config_ = config_box_.view().config;
   load_pid_.set_limits(feed_limits(load_config_));
 }
 
@@ -62,9 +59,18 @@ void Firmware::run_identification_and_control(const TickWindow& w, float load_cu
   if (new_entry) {
     estimator_ = identification::KjEstimator<float>(estimator_config(c));
   }
+  float estimate = estimator_.kj_a_per_rpm();
   if (s == CycleState::entry || s == CycleState::cut) {
     estimator_.update({load_current_a, speed_rpm}, {w.cutting, w.saturated});
+    estimate = estimator_.kj_a_per_rpm();
+    if (poison_estimate_.load(std::memory_order_acquire)) {
+      poison_estimate_.store(false, std::memory_order_relaxed);
+      estimate = std::numeric_limits<float>::quiet_NaN();
+    }
   }
+  // An estimate that is not a positive number is a computation fault (a corrupted word,
+  // an FPU fault): it is never used, and the supervisor hands over to the backup.
+  estimate_invalid_ = !control::is_finite(estimate) || !(estimate > 0.0F);
   const float setpoint = c.current_setpoint_a * c.feed_override_percent / 100.0F;
   const float error = setpoint - load_current_a;
   if (s == CycleState::cut) {
@@ -74,7 +80,7 @@ void Firmware::run_identification_and_control(const TickWindow& w, float load_cu
       load_pid_.switch_in(w.speed_reference_rpm, error);
     }
     // A fixed K_j makes this the non-adaptive loop a mill would otherwise have.
-    const float kj = c.fixed_kj_a_per_rpm > 0.0F ? c.fixed_kj_a_per_rpm : estimator_.kj_a_per_rpm();
+    const float kj = c.fixed_kj_a_per_rpm > 0.0F ? c.fixed_kj_a_per_rpm : estimate;
     const auto tuned = tuners_[active_tuner_.load(std::memory_order_acquire)].tune(kj);
     coefficients_ = tuned.coefficients;
     if (c.monitor_only >= 0.5F) {
@@ -96,36 +102,15 @@ void Firmware::run_identification_and_control(const TickWindow& w, float load_cu
     float guard_rpm = entry_rpm;
     if (load_current_a > setpoint) {
       guard_rpm = entry_rpm * setpoint / load_current_a;
-      const float kj = estimator_.kj_a_per_rpm();
-      if (estimator_.health().phase == identification::EstimatorPhase::tracking && kj > 0.0F) {
-        guard_rpm = control::min(guard_rpm, setpoint / kj);
+      if (estimator_.health().phase == identification::EstimatorPhase::tracking &&
+          !estimate_invalid_) {
+        guard_rpm = control::min(guard_rpm, setpoint / estimate);
       }
     }
     feed_rpm_ = control::max(rpm_from_m_min(c.creep_feed_m_min, k1), guard_rpm);
   } else {
     feed_rpm_ = w.speed_reference_rpm;
   }
-}
-
-std::uint32_t Firmware::slow_checks(const TickWindow& w) {
-  const Config& c = load_config_;
-  std::uint32_t causes = 0;
-  const bool identifying = w.state == CycleState::entry || w.state == CycleState::cut;
-  if (identifying && estimator_.health().consecutive_rejected >=
-                         static_cast<std::uint32_t>(c.estimator_reject_limit)) {
-    causes |= bit(Fault::estimator_unhealthy);
-  }
-  if (w.state == CycleState::cut && !tuners_[active_tuner_.load()].configured()) {
-    causes |= bit(Fault::estimator_unhealthy);
-  }
-  if (remote_control_.load(std::memory_order_acquire) && is_active(w.state)) {
-    const auto now_ms = static_cast<std::uint32_t>(w.time_us / 1000);
-    const std::uint32_t silent_ms = now_ms - last_link_rx_ms_.load(std::memory_order_acquire);
-    if (static_cast<float>(silent_ms) > c.link_timeout_s * 1000.0F) {
-      causes |= bit(Fault::link_timeout);
-    }
-  }
-  return causes;
 }
 
 void Firmware::track_board(const TickWindow& w, float load_current_a, float feed_rpm, float kj) {

@@ -1,32 +1,18 @@
-// The 5 ms tick: inputs, fast protection, the carriage cycle, the direction interlock,
-// the speed ramp and PI, and every output. Runs at the highest priority.
+// The 5 ms tick: inputs, fast protection (supervisor.cpp), the carriage cycle, the direction
+// interlock, the speed ramp and PI, and every output. Runs at the highest priority.
 #include "control/numeric.hpp"
+#include "fast_inputs.hpp"
 #include "firmware/firmware.hpp"
+#include "supervisor.hpp"
 
 namespace firmware {
-
-struct Firmware::FastInputs {
-  std::int64_t now_us;
-  hal::Counts saw_counts;
-  hal::Counts tach_counts;
-  bool adc_ok;
-  float saw_current_a;
-  float speed_rpm;
-  float armature_current_a;
-  bool emergency_stop;
-  bool drive_ready;
-  bool at_loading;
-  bool at_entry;
-  bool log_face;
-  bool tail;
-  bool forward_limit;
-  bool reverse_limit;
-};
 
 namespace {
 
 constexpr float kDt = kSpeedPeriod.as_seconds();
-constexpr hal::Counts kRailHigh = 4095;
+// The tachogenerator's commutator ripple, cycles per turn of the motor (the Z2-52
+// drive's; docs/plant.md). The entry's frozen-reading check waits 1.5 of its cycles.
+constexpr float kTachRippleCyclesPerRev = 16.0F;
 
 bool active(hal::DigitalInput& input, bool if_unreadable) {
   const auto r = input.state();
@@ -51,6 +37,12 @@ Firmware::FastLimits Firmware::fast_limits(const Config& c) {
   l.saw_low_ticks = ticks_for(0.2F);
   l.saw_stuck_ticks = ticks_for(c.sensor_stuck_time_s);
   l.tach_lost_ticks = ticks_for(c.tach_lost_time_s);
+  // One and a half ripple cycles of the tachogenerator at the entry feed, at least 40 ms.
+  const float entry_rpm =
+      rpm_from_m_min(control::min(c.entry_feed_m_min, 8.0F), c.feed_per_rpm_m_s);
+  l.entry_rpm = entry_rpm;
+  const float ripple_period_s = 60.0F / (kTachRippleCyclesPerRev * control::max(entry_rpm, 1.0F));
+  l.tach_still_ticks = ticks_for(control::max(0.04F, 1.5F * ripple_period_s));
   l.backwards_ticks = ticks_for(0.1F);
   const float tau = c.speed_reference_filter_s;
   l.prefilter_gain = tau > 0.0F ? 1.0F - control::exp(-kDt / tau) : 1.0F;
@@ -65,6 +57,7 @@ void Firmware::read_inputs(FastInputs& in) {
   in.adc_ok = saw.ok() && tach.ok() && armature.ok();
   in.saw_counts = saw.value;
   in.tach_counts = tach.value;
+  in.armature_counts = armature.value;
   in.saw_current_a = scaling_.saw_current.to_physical(saw.value);
   in.speed_rpm = scaling_.tachometer.to_physical(tach.value);
   in.armature_current_a = scaling_.armature_current.to_physical(armature.value);
@@ -77,117 +70,6 @@ void Firmware::read_inputs(FastInputs& in) {
   in.tail = active(io_.tail, false);
   in.forward_limit = active(io_.forward_limit, true);
   in.reverse_limit = active(io_.reverse_limit, true);
-}
-
-void Firmware::fast_checks(const FastInputs& in) {
-  const Config& c = fast_config_;
-  const bool computer = cycle_.state() != CycleState::backup;
-  if (in.emergency_stop) {
-    faults_.raise(Fault::emergency_stop);
-  }
-  if (drive_not_ready_.update(!in.drive_ready, 2)) {
-    faults_.raise(Fault::drive_not_ready);
-  }
-  if (in.forward_limit || in.reverse_limit) {
-    faults_.raise(Fault::travel_limit);
-  }
-  const float load_a = in.saw_current_a - c.no_load_current_a;
-  if (overcurrent_.update(load_a > c.current_setpoint_a + c.overcurrent_margin_a,
-                          fast_limits_.overcurrent_ticks)) {
-    faults_.raise(Fault::overcurrent);
-  }
-  // Saw current: at a rail (open or shorted), below what a running saw draws, or frozen
-  // to the count while the saw is loaded (its noise alone moves it).
-  const bool saw_rail = in.saw_counts == 0 || in.saw_counts >= kRailHigh;
-  const bool saw_low = in.saw_current_a < 0.5F * c.no_load_current_a;
-  // Frozen: not one count of change while cutting and while the feed moved by more than
-  // 10 %, which a live load current cannot do.
-  const bool same_count = in.saw_counts == last_saw_counts_ && cycle_.state() == CycleState::cut;
-  if (!same_count) {
-    frozen_feed_min_rpm_ = in.speed_rpm;
-    frozen_feed_max_rpm_ = in.speed_rpm;
-  }
-  frozen_feed_min_rpm_ = control::min(frozen_feed_min_rpm_, in.speed_rpm);
-  frozen_feed_max_rpm_ = control::max(frozen_feed_max_rpm_, in.speed_rpm);
-  const bool saw_frozen =
-      same_count && frozen_feed_max_rpm_ - frozen_feed_min_rpm_ > 0.1F * frozen_feed_max_rpm_;
-  if (saw_rail_.update(saw_rail, 3) || saw_low_.update(saw_low, fast_limits_.saw_low_ticks) ||
-      saw_stuck_.update(saw_frozen, fast_limits_.saw_stuck_ticks) || !in.adc_ok) {
-    faults_.raise(Fault::saw_current_sensor);
-  }
-  // Tachometer: at a rail, frozen while the drive pushes, no speed under a large current,
-  // or running against the engaged direction. Frozen counts the charge the drive pushes
-  // while the reading does not move by one count: the armature current above a quarter
-  // of tach_lost_current_a, integrated. A live tachometer moves under that push (2 rpm
-  // per tick at 10 A), so only a lost one or a stalled carriage stays. The charge limit is
-  // the lost rule's own (tach_lost_current_a x 3/4 for tach_lost_time_s, 9 A s), so the
-  // drive's full 80 A finds a lost tachometer in 0.13 s. Consecutive ticks of a large
-  // current alone miss it: unloaded, a carriage running blind reaches the voltage limit
-  // and its current falls away within 0.3 s (it was never caught in a return).
-  const bool tach_rail = in.tach_counts == 0 || in.tach_counts >= kRailHigh;
-  const float pushing_a = 0.25F * c.tach_lost_current_a;
-  if (in.tach_counts != last_tach_counts_ || !computer) {
-    tach_frozen_charge_as_ = 0.0F;
-  } else {
-    tach_frozen_charge_as_ +=
-        control::max(0.0F, control::abs(in.armature_current_a) - pushing_a) * kDt;
-  }
-  const bool tach_frozen =
-      tach_frozen_charge_as_ > (c.tach_lost_current_a - pushing_a) * c.tach_lost_time_s;
-  const bool lost = control::abs(in.armature_current_a) > c.tach_lost_current_a &&
-                    control::abs(in.speed_rpm) < c.standstill_rpm && computer;
-  const Direction engaged = interlock_.engaged();
-  const float backwards_rpm = 20.0F;
-  const bool backwards = (engaged == Direction::forward && in.speed_rpm < -backwards_rpm) ||
-                         (engaged == Direction::reverse && in.speed_rpm > backwards_rpm);
-  if (tach_rail_.update(tach_rail, 3) || tach_frozen ||
-      tach_lost_.update(lost, fast_limits_.tach_lost_ticks) ||
-      tach_backwards_.update(backwards, fast_limits_.backwards_ticks)) {
-    faults_.raise(Fault::tachometer);
-  }
-  last_saw_counts_ = in.saw_counts;
-  last_tach_counts_ = in.tach_counts;
-
-  // Deadlines: this loop's own period, and the 40 ms loop answering in time. A tick
-  // late because a parameter save stalled the CPU is excused (store_writes_).
-  const std::uint32_t store_writes = store_writes_.load(std::memory_order_acquire);
-  const bool store_stall = store_writes != last_store_writes_ || (store_writes & 1U) != 0U;
-  last_store_writes_ = store_writes;
-  if (!store_stall && last_tick_us_ >= 0 &&
-      in.now_us - last_tick_us_ > kSpeedPeriod.count_us() * 3 / 2) {
-    faults_.raise(Fault::loop_overrun);
-    ++overruns_;
-  }
-  last_tick_us_ = in.now_us;
-  const std::uint32_t load_seq = load_box_.sequence();
-  load_stale_ticks_ = load_seq == last_load_seq_ ? load_stale_ticks_ + 1U : 0U;
-  last_load_seq_ = load_seq;
-  if (load_stale_ticks_ > 2U * kTicksPerWindow) {
-    faults_.raise(Fault::loop_overrun);
-    overruns_ += load_stale_ticks_ == 2U * kTicksPerWindow + 1U ? 1U : 0U;  // once per stall
-  }
-
-  // The causes the 5 ms loop watches itself, for the operator reset. A sensor at a rail
-  // is seen at rest as well, so a reset cannot clear a sensor that is still open or
-  // shorted.
-  const std::uint32_t fast_mask = bit(Fault::emergency_stop) | bit(Fault::drive_not_ready) |
-                                  bit(Fault::travel_limit) | bit(Fault::overcurrent) |
-                                  bit(Fault::saw_current_sensor) | bit(Fault::tachometer);
-  std::uint32_t present = 0;
-  present |= (saw_rail || !in.adc_ok) ? bit(Fault::saw_current_sensor) : 0U;
-  present |= tach_rail ? bit(Fault::tachometer) : 0U;
-  present |= in.emergency_stop ? bit(Fault::emergency_stop) : 0U;
-  present |= !in.drive_ready ? bit(Fault::drive_not_ready) : 0U;
-  present |= (in.forward_limit || in.reverse_limit) ? bit(Fault::travel_limit) : 0U;
-  present |= load_a > c.current_setpoint_a + c.overcurrent_margin_a ? bit(Fault::overcurrent) : 0U;
-  faults_.set_causes(fast_mask, present);
-  // Overrun and slow faults, and the sensor faults only motion shows (frozen, lost,
-  // implausible): the cause is taken as gone once latched and reported; a reset then
-  // tests again over the next ticks.
-  const std::uint32_t transient_mask = bit(Fault::loop_overrun) | bit(Fault::log_face_missing) |
-                                       bit(Fault::tail_sensor_disagree) |
-                                       bit(Fault::parameters_defaulted);
-  faults_.set_causes(transient_mask, 0U);
 }
 
 void Firmware::handle_commands(const FastInputs& in) {
@@ -295,7 +177,7 @@ void Firmware::publish_sample(const FastInputs& in, const CycleOutputs& out) {
 void Firmware::speed_tick() {
   if (config_box_.sequence() != fast_config_seq_) {
     fast_config_seq_ = config_box_.sequence();
-    const PublishedConfig published = config_box_.read();
+    const PublishedConfig& published = config_box_.view();
     fast_config_ = published.config;
     fast_limits_ = published.fast;
     const float output = speed_pi_.output();
@@ -304,6 +186,7 @@ void Firmware::speed_tick() {
   }
   FastInputs in{};
   read_inputs(in);
+  screen_tachometer(in);
   fast_load_ = load_box_.read();
   const Config& c = fast_config_;
   odometry_.integrate(in.speed_rpm, c.feed_per_rpm_m_s, kDt);
@@ -311,6 +194,9 @@ void Firmware::speed_tick() {
   odometry_.on_cam(in.at_entry, c.loading_to_entry_m, c.cam_half_width_m, in.speed_rpm,
                    c.standstill_rpm);
   fast_checks(in);
+  if (faults_.is_latched(Fault::tachometer)) {
+    odometry_.distrust();
+  }
   faults_.raise_all(fast_load_.slow_causes & kAllFaults);
   // A 40 ms overrun is counted once per answer that reports it.
   if ((fast_load_.slow_causes & bit(Fault::loop_overrun)) != 0U &&
@@ -334,6 +220,7 @@ void Firmware::speed_tick() {
   ci.current_gone = fast_load_.current_gone;
   ci.cutting_current = fast_load_.cutting_current;
   ci.reaction = faults_.worst();
+  ci.position_trusted = odometry_.trusted();
   ci.drive_feedback_ok = !faults_.is_latched(Fault::tachometer) &&
                          !faults_.is_latched(Fault::emergency_stop) &&
                          !faults_.is_latched(Fault::drive_not_ready);

@@ -10,3 +10,5 @@ add_dependencies(bench_paper_test saw-bench)
 saw_add_test(bench_pil_test SOURCES pil_test.cpp LIBS bench_core)
 target_compile_definitions(bench_pil_test PRIVATE SAW_BENCH="$<TARGET_FILE:saw-bench>")
 add_dependencies(bench_pil_test saw-bench)
+# The reliability campaign: the fault matrix and the no-false-trip run (docs/reliability.md).
+saw_add_test(bench_reliability_test SOURCES reliability_test.cpp LIBS bench_core)

@@ -4,7 +4,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 add_library(bench_core STATIC
   src/simulated_saw.cpp src/metrics.cpp src/run.cpp
-  src/cli.cpp src/outputs.cpp src/population.cpp src/qemu_link.cpp)
+  src/cli.cpp src/outputs.cpp src/population.cpp src/qemu_link.cpp
+  src/fault_matrix.cpp src/fault_cases.cpp src/fault_cases_system.cpp src/fault_report.cpp)
 target_include_directories(bench_core PUBLIC include)
 target_link_libraries(bench_core PUBLIC firmware board_sim board_mps2_link plant_sim
   nlohmann_json::nlohmann_json Threads::Threads)
@@ -17,3 +18,9 @@ target_link_libraries(saw-bench PRIVATE bench_core)
 # The population's saw is the paper's, read from the project's copy of its scenario.
 target_compile_definitions(saw-bench PRIVATE SAW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 saw_set_warnings(saw-bench)
+
+# The reliability campaign: the fault matrix and the no-false-trip run (docs/reliability.md).
+add_executable(saw-reliability src/reliability_main.cpp)
+target_link_libraries(saw-reliability PRIVATE bench_core)
+target_compile_definitions(saw-reliability PRIVATE SAW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+saw_set_warnings(saw-reliability)

@@ -65,6 +65,7 @@ struct CycleInputs {
   bool cutting_current = false;        // the saw is under load (for a take-over)
   Reaction reaction = Reaction::warn;  // the worst latched fault
   bool drive_feedback_ok = true;       // tachometer and drive trustworthy (else drive off)
+  bool position_trusted = true;        // the odometry has met a cam since its last fault
 };
 
 struct CycleOutputs {

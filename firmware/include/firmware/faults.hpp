@@ -10,15 +10,16 @@ enum class Fault : std::uint8_t {
   emergency_stop,
   drive_not_ready,
   overcurrent,
-  saw_current_sensor,    // out of range, stuck, or below the no-load current
-  tachometer,            // out of range, stuck, lost, or against the direction
-  estimator_unhealthy,   // identification or tuning cannot give a usable gain
-  loop_overrun,          // a missed deadline of either loop
-  link_timeout,          // remote control without a command for link_timeout_s
-  travel_limit,          // an end-of-travel switch
-  log_face_missing,      // the entry went on without the log face at the blade
-  tail_sensor_disagree,  // the cut ended (current at no-load) without the tail sensor
-  parameters_defaulted,  // the store held no valid copy at start-up
+  saw_current_sensor,       // out of range, stuck, or below the no-load current
+  tachometer,               // out of range, stuck, lost, or against the direction
+  estimator_unhealthy,      // identification or tuning cannot give a usable gain
+  loop_overrun,             // a missed deadline of either loop
+  link_timeout,             // remote control without a command for link_timeout_s
+  travel_limit,             // an end-of-travel switch
+  log_face_missing,         // the entry went on without the log face at the blade
+  tail_sensor_disagree,     // the cut ended (current at no-load) without the tail sensor
+  parameters_defaulted,     // the store held no valid copy at start-up
+  armature_current_sensor,  // the DC (armature) current input at a rail
   count_,
 };
 
@@ -54,6 +55,7 @@ inline constexpr FaultInfo kFaults[kFaultCount] = {
     {"log_face_missing", Reaction::controlled_stop, 2},
     {"tail_sensor_disagree", Reaction::warn, 16},
     {"parameters_defaulted", Reaction::warn, 0},
+    {"armature_current_sensor", Reaction::controlled_stop, 2},
 };
 
 constexpr const FaultInfo& info(Fault f) {

@@ -62,6 +62,11 @@ class Firmware {
   const Config& staged_config() const { return bg_config_; }
   std::uint32_t telemetry_dropped() const { return bg_telemetry_dropped_; }
 
+  // Fault injection for the reliability campaign (docs/reliability.md): the next K_j
+  // estimate the 40 ms loop uses in the entry or the cut is NaN, as a corrupted word of
+  // the estimator's state or an FPU fault would leave it. Only the bench calls it.
+  void inject_non_finite_estimate() { poison_estimate_.store(true, std::memory_order_release); }
+
   // The interrupt entry points, public so a board's vector table (or a test acting
   // out a preemption) can call them.
   void speed_tick();
@@ -77,11 +82,14 @@ class Firmware {
     std::uint32_t saw_low_ticks = 1;
     std::uint32_t saw_stuck_ticks = 1;
     std::uint32_t tach_lost_ticks = 1;
+    std::uint32_t tach_still_ticks = 1;
+    float entry_rpm = 0.0F;  // the entry feed, as a speed
     std::uint32_t backwards_ticks = 1;
     float prefilter_gain = 1.0F;  // 1 - exp(-T/tau) of the planned-move prefilter
   };
   static FastLimits fast_limits(const Config& c);
   void read_inputs(FastInputs& in);
+  void screen_tachometer(FastInputs& in);
   void fast_checks(const FastInputs& in);
   void apply_outputs(const CycleOutputs& cycle, const FastInputs& in);
   void handle_commands(const FastInputs& in);
@@ -107,8 +115,10 @@ class Firmware {
   Debounce tach_backwards_{};
   Debounce drive_not_ready_{};
   hal::Counts last_saw_counts_ = 0;
-  float frozen_feed_min_rpm_ = 0.0F;
-  float frozen_feed_max_rpm_ = 0.0F;
+  Debounce armature_rail_{};
+  Debounce tach_still_{};             // the same count while a planned move runs
+  float last_good_speed_rpm_ = 0.0F;  // the last tachometer sample a carriage could give
+  std::uint32_t tach_leaps_ = 0;      // consecutive samples that were not
   hal::Counts last_tach_counts_ = 0;
   std::uint32_t ticks_ = 0;
   std::int64_t last_tick_us_ = -1;
@@ -142,6 +152,7 @@ class Firmware {
   std::uint32_t load_store_writes_ = 0;
   std::uint32_t stall_excused_windows_ = 0;
   bool overran_ = false;
+  bool estimate_invalid_ = false;  // the last K_j estimate was not a positive number
   std::uint32_t low_current_windows_ = 0;
   float feed_rpm_ = 0.0F;
   BoardRecord board_{};
@@ -218,6 +229,7 @@ class Firmware {
   // stalls the CPU through a sector erase (the STM32F407's for up to 0.5 s), so the
   // first tick after it is late by design, not an overrun. Saves happen at rest only.
   std::atomic<std::uint32_t> store_writes_{0};
+  std::atomic<bool> poison_estimate_{false};  // bench -> 40 ms (inject_non_finite_estimate)
 
   Io io_;
   Scaling scaling_;

@@ -30,6 +30,14 @@ class DoubleBuffer {
     std::atomic_signal_fence(std::memory_order_acquire);
     return slots_[index];
   }
+  // The published slot itself, for a reader that copies parts of a large record (the
+  // configuration) without a whole copy first. Safe for the same reason as read(): the
+  // writer cannot run until the reader's context has finished with it.
+  const T& view() const {
+    const std::uint32_t index = published_.load(std::memory_order_acquire);
+    std::atomic_signal_fence(std::memory_order_acquire);
+    return slots_[index];
+  }
   std::uint32_t sequence() const { return sequence_.load(std::memory_order_acquire); }
 
  private:

@@ -1,40 +1,13 @@
-// Motion of the carriage as the 5 ms loop sees it: the direction interlock, a position
-// estimate from the tachometer, and the speed reference ramp. Plain logic on numbers.
+// Motion of the carriage as the 5 ms loop sees it: a position estimate from the
+// tachometer and the speed reference ramp (the direction interlock is interlock.hpp).
+// Plain logic on numbers.
 #pragma once
 
 #include <cstdint>
 
+#include "firmware/interlock.hpp"
+
 namespace firmware {
-
-enum class Direction : std::uint8_t { none, forward, reverse };
-
-// Forward and reverse are never asserted together, and a direction is released and
-// another engaged only after the carriage has stood still for the dead time, with the
-// dead time again between the release and the new engagement.
-class DirectionInterlock {
- public:
-  struct Outputs {
-    bool forward;
-    bool reverse;
-  };
-
-  Outputs update(Direction wanted, float speed_rpm, float standstill_rpm, float dead_time_s,
-                 float dt_s);
-  // At a take-over from the backup the carriage may already be moving: engage the
-  // direction it is moving in (that is no change of direction), or none at standstill.
-  void adopt(float speed_rpm, float standstill_rpm);
-  // An immediate release, for faults where the drive itself must stop (emergency stop).
-  void release() {
-    engaged_ = Direction::none;
-    still_s_ = 0.0F;
-  }
-  Direction engaged() const { return engaged_; }
-
- private:
-  Direction engaged_ = Direction::none;
-  float still_s_ = 0.0F;     // how long the carriage has been at standstill
-  float released_s_ = 0.0F;  // how long since the last release
-};
 
 // Position along the rails from the tachometer, pinned to the cams when they are seen.
 class Odometry {
@@ -45,11 +18,18 @@ class Odometry {
   // A cam at `cam_m` of half-width `half_width_m` is active now; `speed_rpm` tells
   // which edge the carriage came in by.
   void on_cam(bool active, float cam_m, float half_width_m, float speed_rpm, float standstill_rpm);
-  void set(float position_m) { position_m_ = position_m; }
+  void set(float position_m) {
+    position_m_ = position_m;
+    trusted_ = true;
+  }
   float position_m() const { return position_m_; }
+  // After a tachometer fault the integral is worthless until a cam is met again.
+  void distrust() { trusted_ = false; }
+  bool trusted() const { return trusted_; }
 
  private:
   float position_m_ = 0.0F;
+  bool trusted_ = true;
   bool cam_was_active_ = false;
 };
 

@@ -24,6 +24,13 @@ Sawmill::Sawmill(const Scenario& scenario, const PlantConfig& config)
                        g.forward_limit_m(kMaxLogLengthM) + g.end_stop_overtravel_m);
 }
 
+void Sawmill::load_log(const LogSpec& log) {
+  scenario_.log = log;
+  log_ = LogProfile(log, scenario_.saw.load_coefficient_a_per_rpm_cm);
+  moving_mass_kg_ = config_.drive.carriage.carriage_mass_kg +
+                    log_.volume_m3() * config_.drive.carriage.wood_density_kg_m3;
+}
+
 // The select relay: the computer's reference and direction, or the analog backup's.
 DriveTerminals Sawmill::terminals() {
   const CarriageGeometry& g = config_.geometry;

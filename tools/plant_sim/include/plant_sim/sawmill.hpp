@@ -83,6 +83,10 @@ class Sawmill {
   OperatorConsole& console() { return console_; }
   CarriageDrive& drive() { return drive_; }
 
+  // The operator rolls a new log onto the carriage (between cycles, at loading): its
+  // profile and its mass replace the old one's.
+  void load_log(const LogSpec& log);
+
   void step();  // one fixed step of kStepS
   std::uint64_t step_index() const { return step_; }
 

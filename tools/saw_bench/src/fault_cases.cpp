@@ -1,0 +1,161 @@
+// The fault matrix's cases (docs/reliability.md): what is injected, in which phases, and
+// the reaction each must give. Budgets are firmware/faults.hpp's latency plus the
+// detection time the configuration sets (debounce, stuck and lost times, timeouts).
+#include <deque>
+#include <memory>
+#include <random>
+
+#include "fault_cases.hpp"
+
+namespace bench::cases {
+namespace {
+
+struct Channel {
+  const char* name;
+  Sensor fake;
+  double noise_sigma;  // 5x the plant's saw current noise; 4 and 80 converter counts
+  double delay_reads;  // how stale a delayed reading is, in 5 ms reads
+};
+const Channel kSaw{"saw current", &board::sim::SimBoard::saw_current_fake, 1.0, 4};
+const Channel kTach{"tachometer", &board::sim::SimBoard::tachometer_fake, 2.0, 1};
+const Channel kArmature{"DC current", &board::sim::SimBoard::armature_current_fake, 2.0, 4};
+
+using Transform = std::function<double(double)>;
+
+// Each transform keeps its own state, so one case cannot leak into another.
+Transform open() {
+  return [](double) { return 0.0; };
+}
+Transform shorted() {
+  return [](double) { return 1e6; };  // past full scale: the converter reads its top count
+}
+Transform stuck() {
+  auto held = std::make_shared<std::optional<double>>();
+  return [held](double v) {
+    if (!held->has_value()) {
+      *held = v;
+    }
+    return **held;
+  };
+}
+Transform noisy(double sigma) {
+  auto rng = std::make_shared<std::mt19937>(7U);
+  return [rng, sigma](double v) { return v + std::normal_distribution<double>(0.0, sigma)(*rng); };
+}
+// One full-scale sample every 50 reads (250 ms).
+Transform spikes() {
+  auto reads = std::make_shared<int>(0);
+  return [reads](double v) { return ++*reads % 50 == 0 ? 1e6 : v; };
+}
+Transform delayed(double reads) {
+  auto history = std::make_shared<std::deque<double>>();
+  return [history, reads](double v) {
+    history->push_back(v);
+    if (static_cast<double>(history->size()) > reads + 1.0) {
+      history->pop_front();
+    }
+    return history->front();
+  };
+}
+// A loose contact: open for 4 reads (20 ms) of every 50.
+Transform intermittent() {
+  auto reads = std::make_shared<int>(0);
+  return [reads](double v) { return ++*reads % 50 < 4 ? 0.0 : v; };
+}
+
+FaultCase sensor_case(const Channel& ch, const char* mode, Transform t, Phase p, Expect e,
+                      std::optional<Fault> f, double budget_ms, double observe_ms = 1000.0) {
+  const Sensor fake = ch.fake;
+  return {std::string(ch.name) + " " + mode,
+          p,
+          e,
+          f,
+          budget_ms,
+          observe_ms,
+          [fake, t](SimulatedSaw& s) { (s.board().*fake)().set_fault(t); },
+          [fake](SimulatedSaw& s) { (s.board().*fake)().clear_fault(); },
+          nullptr,
+          nullptr};
+}
+
+}  // namespace
+
+void add_sensor_cases(std::vector<FaultCase>& cases) {
+  const double saw_rail = budget(Fault::saw_current_sensor, 3 * kPeriodMs);
+  const double tach_rail = budget(Fault::tachometer, 3 * kPeriodMs);
+  const double tach_lost = budget(Fault::tachometer, ms(kDefaults.tach_lost_time_s));
+  const double tach_leap = budget(Fault::tachometer, 3 * kPeriodMs);
+  const double armature_rail = budget(Fault::armature_current_sensor, 3 * kPeriodMs);
+  const double stuck_ms =
+      budget(Fault::saw_current_sensor, ms(kDefaults.sensor_stuck_time_s)) + 2000.0;
+  for (Phase p : kPhases) {
+    // The saw current: any rail is a sensor fault, handed over to the backup.
+    cases.push_back(
+        sensor_case(kSaw, "open", open(), p, Expect::backup, Fault::saw_current_sensor, saw_rail));
+    cases.push_back(sensor_case(kSaw, "shorted", shorted(), p, Expect::backup,
+                                Fault::saw_current_sensor, saw_rail));
+    if (p == Phase::cut) {
+      cases.push_back(sensor_case(kSaw, "stuck", stuck(), p, Expect::backup,
+                                  Fault::saw_current_sensor, stuck_ms, 6000.0));
+    } else {
+      cases.push_back(sensor_case(kSaw, "stuck", stuck(), p, Expect::none, std::nullopt, 0.0));
+    }
+    cases.push_back(
+        sensor_case(kSaw, "noisy", noisy(kSaw.noise_sigma), p, Expect::none, std::nullopt, 0.0));
+    cases.push_back(sensor_case(kSaw, "spikes", spikes(), p, Expect::none, std::nullopt, 0.0));
+    cases.push_back(sensor_case(kSaw, "delayed", delayed(kSaw.delay_reads), p, Expect::none,
+                                std::nullopt, 0.0));
+    cases.push_back(sensor_case(kSaw, "intermittent", intermittent(), p, Expect::backup,
+                                Fault::saw_current_sensor, saw_rail + 250.0));
+
+    // The tachometer: a rail anywhere; a leap to 0 rpm (open, a loose contact) wherever
+    // the carriage moves, the backup's moves included; frozen where a planned move runs.
+    const bool at_speed = p != Phase::idle;
+    const auto leap_fault = at_speed ? std::optional(Fault::tachometer) : std::nullopt;
+    const Expect leap_reaction = at_speed ? stop_kind(p, true) : Expect::none;
+    cases.push_back(sensor_case(kTach, "open", open(), p, leap_reaction, leap_fault, tach_leap));
+    cases.push_back(sensor_case(kTach, "shorted", shorted(), p, stop_kind(p, true),
+                                Fault::tachometer, tach_rail));
+    cases.push_back(
+        sensor_case(kTach, "stuck", stuck(), p, moving(p) ? stop_kind(p, true) : Expect::none,
+                    moving(p) ? std::optional(Fault::tachometer) : std::nullopt, tach_lost));
+    cases.push_back(
+        sensor_case(kTach, "noisy", noisy(kTach.noise_sigma), p, Expect::none, std::nullopt, 0.0));
+    cases.push_back(sensor_case(kTach, "spikes", spikes(), p, Expect::none, std::nullopt, 0.0));
+    cases.push_back(sensor_case(kTach, "delayed", delayed(kTach.delay_reads), p, Expect::none,
+                                std::nullopt, 0.0));
+    cases.push_back(sensor_case(kTach, "intermittent", intermittent(), p, leap_reaction, leap_fault,
+                                tach_leap));
+
+    // The DC (armature) current feeds only the lost-tachometer check and the backup's
+    // tracking: a rail stops the cycle; anything inside the range goes unnoticed, and
+    // harmlessly.
+    cases.push_back(sensor_case(kArmature, "open", open(), p, Expect::none, std::nullopt, 0.0));
+    cases.push_back(sensor_case(kArmature, "shorted", shorted(), p, stop_kind(p, false),
+                                Fault::armature_current_sensor, armature_rail));
+    cases.push_back(sensor_case(kArmature, "stuck", stuck(), p, Expect::none, std::nullopt, 0.0));
+    cases.push_back(sensor_case(kArmature, "noisy", noisy(kArmature.noise_sigma), p, Expect::none,
+                                std::nullopt, 0.0));
+    cases.push_back(sensor_case(kArmature, "spikes", spikes(), p, Expect::none, std::nullopt, 0.0));
+    cases.push_back(sensor_case(kArmature, "delayed", delayed(kArmature.delay_reads), p,
+                                Expect::none, std::nullopt, 0.0));
+    cases.push_back(
+        sensor_case(kArmature, "intermittent", intermittent(), p, Expect::none, std::nullopt, 0.0));
+  }
+}
+
+}  // namespace bench::cases
+
+namespace bench {
+
+std::vector<FaultCase> fault_cases() {
+  using namespace cases;
+  std::vector<FaultCase> cases;
+  add_sensor_cases(cases);
+  add_machine_cases(cases);
+  add_link_and_loop_cases(cases);
+  add_store_cases(cases);
+  return cases;
+}
+
+}  // namespace bench
