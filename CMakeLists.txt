@@ -14,6 +14,8 @@ include(SawWarnings)
 option(SAW_BUILD_TESTS "Build host unit tests and benchmarks" ON)
 option(SAW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SAW_FP_TRAPS "Trap on invalid, divide-by-zero and overflow in the test main" OFF)
+option(SAW_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only) instead of their replays" OFF)
+option(SAW_COVERAGE "Instrument for line and branch coverage (gcov, tools/coverage), at -O0" OFF)
 
 if(CMAKE_CROSSCOMPILING)
   set(SAW_BUILD_TESTS OFF)
@@ -21,6 +23,27 @@ endif()
 
 if(SAW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(SAW_COVERAGE)
+  if(CMAKE_CROSSCOMPILING OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    message(FATAL_ERROR "SAW_COVERAGE needs the host g++ (gcov, gcovr)")
+  endif()
+  # -O0 after the build type's flags, so every branch gcov counts is one in the source;
+  # atomic counters, because the bench's population runs the loops on several threads.
+  add_compile_options(--coverage -fprofile-update=atomic -O0)
+  add_link_options(--coverage)
+endif()
+
+if(SAW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR CMAKE_CROSSCOMPILING)
+    message(FATAL_ERROR "SAW_FUZZ needs a host clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Every library gets libFuzzer's coverage instrumentation and the sanitizers; only the
+  # fuzz targets link libFuzzer's main (tests/fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -48,6 +71,9 @@ if(SAW_BUILD_TESTS)
   enable_testing()
   include(SawTest)
   add_subdirectory(tests)
+elseif(SAW_FUZZ)
+  # tools/fuzz builds the fuzz targets alone (tests/CMakeLists.txt adds them otherwise).
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(CMAKE_CROSSCOMPILING)

@@ -43,6 +43,9 @@ hal::Status Firmware::start() {
   if (loaded.outcome == StoreOutcome::corrupt || loaded.outcome == StoreOutcome::unavailable) {
     faults_.raise(Fault::parameters_defaulted);
   }
+  if (loaded.other_copy_damaged) {
+    faults_.raise(Fault::parameter_copy_damaged);  // no silent loss of redundancy
+  }
   if (tuners_[0].configure(tuner_config(bg_config_)) != control::TunerError::none) {
     bg_config_ = Config{};
     faults_.raise(Fault::parameters_defaulted);

@@ -16,6 +16,8 @@ bool idling(CycleState s) {
   return s == CycleState::idle || s == CycleState::approach || s == CycleState::set_next_board;
 }
 
+}  // namespace
+
 identification::KjEstimatorConfig<float> estimator_config(const Config& c) {
   identification::KjEstimatorConfig<float> e;
   e.sample_period_s = kDt;
@@ -39,8 +41,6 @@ control::OutputLimits<float> feed_limits(const Config& c) {
   return {low, high, rpm_from_m_min(c.feed_rise_m_min_per_s * kDt, k1),
           rpm_from_m_min(c.feed_fall_m_min_per_s * kDt, k1)};
 }
-
-}  // namespace
 
 void Firmware::adopt_config_for_load() {
   if (config_box_.sequence() == load_config_seq_) {
@@ -224,8 +224,13 @@ void Firmware::load_tick() {
   causes |= slow_checks(w);
   const float setpoint = load_config_.current_setpoint_a;
   const bool cut_deep_enough = w.cut_position_m > load_config_.entry_length_m;
+  // Gone means it was there: only once the current has built up in this stretch of the
+  // cut. A cut resumed from a hold starts from standstill at no-load, and counting at
+  // once ended it 0.9 m into the log (found by tests/fuzz/fuzz_operator_link.cpp).
+  current_seen_in_cut_ =
+      w.state == CycleState::cut && (current_seen_in_cut_ || load_current_a > 0.25F * setpoint);
   low_current_windows_ =
-      (w.state == CycleState::cut && cut_deep_enough && load_current_a < 0.1F * setpoint)
+      (current_seen_in_cut_ && cut_deep_enough && load_current_a < 0.1F * setpoint)
           ? low_current_windows_ + 1U
           : 0U;
   const bool gone = low_current_windows_ >= 3U;

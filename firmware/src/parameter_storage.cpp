@@ -99,7 +99,8 @@ LoadResult ParameterStorage::load() {
     return {Config{}, (a.erased && b.erased) ? StoreOutcome::empty : StoreOutcome::corrupt, 0};
   }
   sequence_ = best->sequence;
-  return {best->config, StoreOutcome::loaded, best->sequence};
+  const Copy& other = best == &a ? b : a;
+  return {best->config, StoreOutcome::loaded, best->sequence, !other.valid && !other.erased};
 }
 
 StoreOutcome ParameterStorage::save(const Config& config) {

@@ -176,9 +176,9 @@ inline void Firmware::fast_checks(const FastInputs& in) {
   // Overrun and slow faults, and the sensor faults only motion shows (frozen, lost,
   // implausible): the cause is taken as gone once latched and reported; a reset then
   // tests again over the next ticks.
-  const std::uint32_t transient_mask = bit(Fault::loop_overrun) | bit(Fault::log_face_missing) |
-                                       bit(Fault::tail_sensor_disagree) |
-                                       bit(Fault::parameters_defaulted);
+  const std::uint32_t transient_mask =
+      bit(Fault::loop_overrun) | bit(Fault::log_face_missing) | bit(Fault::tail_sensor_disagree) |
+      bit(Fault::parameters_defaulted) | bit(Fault::parameter_copy_damaged);
   faults_.set_causes(transient_mask, 0U);
 }
 

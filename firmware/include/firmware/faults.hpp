@@ -20,6 +20,7 @@ enum class Fault : std::uint8_t {
   tail_sensor_disagree,     // the cut ended (current at no-load) without the tail sensor
   parameters_defaulted,     // the store held no valid copy at start-up
   armature_current_sensor,  // the DC (armature) current input at a rail
+  parameter_copy_damaged,   // one stored copy was unreadable; the other one loaded
   count_,
 };
 
@@ -56,6 +57,7 @@ inline constexpr FaultInfo kFaults[kFaultCount] = {
     {"tail_sensor_disagree", Reaction::warn, 16},
     {"parameters_defaulted", Reaction::warn, 0},
     {"armature_current_sensor", Reaction::controlled_stop, 2},
+    {"parameter_copy_damaged", Reaction::warn, 0},
 };
 
 constexpr const FaultInfo& info(Fault f) {

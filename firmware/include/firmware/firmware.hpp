@@ -38,6 +38,10 @@ inline constexpr char kVersion[] = "saw-feed 0.4.0";
 // The tuner's configuration from the firmware's.
 control::SelfTunerConfig<float> tuner_config(const Config& config);
 control::PiConfig<float> speed_pi_config(const Config& config);
+// The 40 ms loop's estimator and feed limits from the firmware's configuration (public
+// so the pipeline's fuzz target drives exactly what the loop does).
+identification::KjEstimatorConfig<float> estimator_config(const Config& config);
+control::OutputLimits<float> feed_limits(const Config& config);
 
 struct ParameterInfo;
 
@@ -154,6 +158,7 @@ class Firmware {
   bool overran_ = false;
   bool estimate_invalid_ = false;  // the last K_j estimate was not a positive number
   std::uint32_t low_current_windows_ = 0;
+  bool current_seen_in_cut_ = false;  // the load current has built up since the cut (re)started
   float feed_rpm_ = 0.0F;
   BoardRecord board_{};
   std::uint32_t board_windows_ = 0;

@@ -27,6 +27,9 @@ struct LoadResult {
   Config config{};
   StoreOutcome outcome = StoreOutcome::unavailable;
   std::uint32_t sequence = 0;  // of the copy in use; 0 for defaults
+  // The other sector held neither a valid copy nor nothing: it is damaged (the next save
+  // rewrites it). Only with `loaded`.
+  bool other_copy_damaged = false;
 };
 
 class ParameterStorage {

@@ -210,7 +210,9 @@ ScenarioLoad parse_scenario(std::string_view json_text) {
   json root;
   try {
     root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double (4e999): found by
+    // tests/fuzz/fuzz_scenario.cpp.
     return {std::nullopt, std::string("not valid JSON: ") + e.what()};
   }
   try {

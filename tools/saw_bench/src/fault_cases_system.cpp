@@ -148,10 +148,12 @@ void add_link_and_loop_cases(std::vector<FaultCase>& cases) {
 
 void add_store_cases(std::vector<FaultCase>& cases) {
   // Bit rot in one copy, seen at the next boot: the other copy (the same values, saved
-  // twice) loads. Stores are written at rest only, so these happen in idle.
+  // twice) loads, and the damage is reported. Stores are written at rest only, so these
+  // happen in idle.
   for (std::size_t sector : {0U, 1U}) {
     cases.push_back(make("store copy " + std::to_string(sector) + " corrupt", Phase::idle,
-                         Expect::none, std::nullopt, 0.0, 500.0, [sector](SimulatedSaw& s) {
+                         Expect::warn, Fault::parameter_copy_damaged, 1.0, 100.0,
+                         [sector](SimulatedSaw& s) {
                            auto& image = s.board().parameter_store().image();
                            image[sector * board::sim::kParameterSectorBytes + 20U] ^= 0x10U;
                            s.restart();
