@@ -83,6 +83,16 @@ TEST(IncrementalPid, NonFiniteInputHoldsTheOutput) {
   EXPECT_EQ(pid.status(), control::PidStepStatus::held);
 }
 
+// A switch-in with an absurd error must not leave it in the history: the next step's
+// products would overflow to inf - inf and make the feed NaN (a fuzzer's find).
+TEST(IncrementalPid, AnAbsurdErrorAtSwitchInLeavesTheNextStepFinite) {
+  Pid pid(Limits{50.0F, 1000.0F, 80.0F, 100.0F});
+  pid.switch_in(400.0F, -8.5e37F);
+  const float out = pid.step(17.9F, Coefficients{11.1F, -13.7F, 4.2F});
+  ASSERT_TRUE(std::isfinite(out));
+  EXPECT_FLOAT_EQ(out, 480.0F);  // p0 e alone (the history is 0), cut to max_rise
+}
+
 TEST(IncrementalPid, InvalidLimitsPinTheOutputAtZero) {
   Pid pid(Limits{900.0F, 100.0F});
   EXPECT_FALSE(pid.limits_valid());

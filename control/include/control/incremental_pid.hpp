@@ -55,7 +55,9 @@ class IncrementalPid {
   // with the present error so that the first step carries integral action only.
   constexpr void switch_in(Scalar output, Scalar error) {
     output_ = is_finite(output) ? clamp(output, limits_.minimum, limits_.maximum) : limits_.minimum;
-    const Scalar e = is_finite(error) ? error : Scalar{0};
+    // The history must be in the step's domain too: an error of 1e37 kept here made the
+    // next step's products overflow to inf - inf (found by tests/fuzz/fuzz_load_pipeline).
+    const Scalar e = in_domain(error) ? error : Scalar{0};
     error_[0] = e;
     error_[1] = e;
     status_ = PidStepStatus::ok;
