@@ -63,9 +63,9 @@ TEST(FaultMatrix, CoversEveryPhaseAndEverySupervisedFault) {
 TEST(FaultMatrix, AWrongExpectationFails) {
   const auto estop = [](bench::SimulatedSaw& s) { s.plant().console().emergency_stop = true; };
   const auto release = [](bench::SimulatedSaw& s) { s.plant().console().emergency_stop = false; };
-  const FaultCase wrong_reaction{"e-stop", Phase::cut,   Observed::backup, firmware::Fault::emergency_stop,
-                                 100.0,    500.0,        estop,            release,
-                                 nullptr,  nullptr};
+  const FaultCase wrong_reaction{
+      "e-stop", Phase::cut, Observed::backup, firmware::Fault::emergency_stop, 100.0, 500.0, estop,
+      release,  nullptr,    nullptr};
   const auto r1 = bench::run_case(wrong_reaction, saw::test::paper_scenario());
   EXPECT_FALSE(r1.pass);
   EXPECT_EQ(r1.observed, Observed::drive_off);
