@@ -17,7 +17,10 @@ DirectionInterlock::Outputs DirectionInterlock::update(Direction wanted, float s
         engaged_ = Direction::none;
         released_s_ = 0.0F;
       }
-    } else if (wanted != Direction::none && still_s_ >= dead_time_s && released_s_ >= dead_time_s) {
+    } else if (wanted != Direction::none &&  // GCOVR_EXCL_BR_LINE: never none here (below)
+               still_s_ >= dead_time_s && released_s_ >= dead_time_s) {
+      // wanted differs from engaged_, which is none: the first test cannot fail. It states
+      // the rule; its false branch is excluded from coverage.
       engaged_ = wanted;
     }
   }

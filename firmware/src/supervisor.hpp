@@ -193,7 +193,11 @@ inline std::uint32_t Firmware::slow_checks(const TickWindow& w) {
   if (identifying && estimate_invalid_) {
     causes |= bit(Fault::estimator_unhealthy);
   }
-  if (w.state == CycleState::cut && !tuners_[active_tuner_.load()].configured()) {
+  // A guard: the active tuner is always a configured one (start() falls back on the
+  // defaults, which build; a rebuild swaps in only a spare that built), so this test
+  // cannot be true and its branches are excluded from coverage.
+  if (w.state == CycleState::cut &&                   // GCOVR_EXCL_BR_LINE: a guard (above)
+      !tuners_[active_tuner_.load()].configured()) {  // GCOVR_EXCL_BR_LINE: a guard (above)
     causes |= bit(Fault::estimator_unhealthy);
   }
   if (remote_control_.load(std::memory_order_acquire) && supervision::is_active(w.state)) {
