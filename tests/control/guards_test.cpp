@@ -7,6 +7,8 @@
 // reason; the value just inside the bound passes.
 #include <gtest/gtest.h>
 
+#include "fp_traps.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -169,6 +171,7 @@ TEST(SpeedLoopDesignAtRunTime, RefusesPlantsAndSpansWithoutADesign) {
 // --- stability and refinement ---------------------------------------------------------------
 
 TEST(StabilityAtRunTime, NonFiniteOrDegenerateIsUnstable) {
+  const saw::test::ScopedFpTrapsOff traps_off;                // 0/0 and overflow on purpose
   const float inside[3] = {at_run_time(1.0F), -0.5F, 0.06F};  // roots 0.2 and 0.3
   EXPECT_TRUE(control::roots_inside_radius(inside, at_run_time(1.0F)));
   EXPECT_TRUE(control::roots_inside_radius(inside, at_run_time(0.31F)));
@@ -205,6 +208,7 @@ TEST(GainRefinementAtRunTime, AStartThatIsNotANumberOrNotStableComesBackUnusable
 }
 
 TEST(GainRefinementAtRunTime, ADampedSystemThatIsNotPositiveDefiniteGivesNoStep) {
+  const saw::test::ScopedFpTrapsOff traps_off;  // 0/0 and overflow on purpose
   float step[3] = {};
   const float gradient[3] = {at_run_time(1.0F), 1.0F, 1.0F};
   const float indefinite[3][3] = {

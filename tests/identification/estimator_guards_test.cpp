@@ -4,6 +4,8 @@
 // with NaN or an infinity, a value beyond each of its bounds, and the bound itself.
 #include <gtest/gtest.h>
 
+#include "fp_traps.hpp"
+
 #include <limits>
 
 #include "identification/forgetting_rls.hpp"
@@ -144,6 +146,7 @@ TEST(EstimatorGuards, SamplesBeyondTheMeasurableRangeAreRejectedAndCountedInARow
 }
 
 TEST(ForgettingRlsGuards, AStepThatWouldDivideByZeroIsRejected) {
+  const saw::test::ScopedFpTrapsOff traps_off;  // 0/0 and overflow on purpose
   // No forgetting weight and no regressor: P / (0 + P 0) is not a number.
   identification::ForgettingRls<float> rls;
   rls.initialise(0.03F, 1e-2F);

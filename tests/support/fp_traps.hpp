@@ -33,4 +33,23 @@ auto without_fp_traps(F&& f) {
   return result;
 }
 
+// The traps disarmed for a scope: for a test that feeds a guard an input whose own
+// computation overflows or divides 0 by 0 on purpose, to show the check on its result
+// (the MCU has no traps; the host-asan preset's would stop the computation first).
+class ScopedFpTrapsOff {
+ public:
+  ScopedFpTrapsOff() : armed_(fegetexcept()) { fedisableexcept(FE_ALL_EXCEPT); }
+  ScopedFpTrapsOff(const ScopedFpTrapsOff&) = delete;
+  ScopedFpTrapsOff& operator=(const ScopedFpTrapsOff&) = delete;
+  ScopedFpTrapsOff(ScopedFpTrapsOff&&) = delete;
+  ScopedFpTrapsOff& operator=(ScopedFpTrapsOff&&) = delete;
+  ~ScopedFpTrapsOff() {
+    feclearexcept(FE_ALL_EXCEPT);
+    feenableexcept(armed_);
+  }
+
+ private:
+  int armed_;
+};
+
 }  // namespace saw::test
