@@ -123,8 +123,9 @@ inline void Firmware::fast_checks(const FastInputs& in) {
   // ripple cycles (fast_limits). At cut speeds the ripple aliases to near DC and the
   // reading may stand still for longer while nothing is wrong (the no-false-trip run
   // found one at 755 rpm).
-  const bool tach_still = in.tach_counts == last_tach_counts_ && computer &&
-                          engaged != Direction::none && cycle_.state() == CycleState::entry &&
+  // (The entry is the computer's: the backup has a state of its own.)
+  const bool tach_still = in.tach_counts == last_tach_counts_ && engaged != Direction::none &&
+                          cycle_.state() == CycleState::entry &&
                           ramp_.value_rpm() > 0.5F * fast_limits_.entry_rpm;
   const float backwards_rpm = 20.0F;
   const bool backwards = (engaged == Direction::forward && in.speed_rpm < -backwards_rpm) ||

@@ -11,5 +11,8 @@ if(SAW_SANITIZE)
 endif()
 saw_add_test(docs_test SOURCES docs_test.cpp LIBS firmware)
 saw_add_test(preemption_test SOURCES preemption_test.cpp LIBS bench_core)
-saw_add_test(supervisor_test SOURCES supervisor_test.cpp LIBS bench_core)
+saw_add_test(supervisor_test
+             SOURCES supervisor_sensor_test.cpp supervisor_converter_test.cpp
+                     supervisor_deadline_test.cpp supervisor_reset_test.cpp
+             LIBS bench_core)
 saw_add_test(interlock_test SOURCES interlock_test.cpp LIBS bench_core)
