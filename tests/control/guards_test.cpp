@@ -7,10 +7,10 @@
 // reason; the value just inside the bound passes.
 #include <gtest/gtest.h>
 
+#include "at_run_time.hpp"
 #include "fp_traps.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include "control/gain_refinement.hpp"
 #include "control/incremental_pi.hpp"
@@ -24,14 +24,9 @@
 
 namespace {
 
-template <typename T>
-T at_run_time(T value) {
-  volatile T v = value;
-  return v;
-}
-
-constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
-constexpr float kInf = std::numeric_limits<float>::infinity();
+using saw::test::at_run_time;
+using saw::test::kInf;
+using saw::test::kNan;
 
 // --- numeric ------------------------------------------------------------------------------
 

@@ -6,86 +6,12 @@
 
 #include "board/sim/board.hpp"
 #include "firmware/faults.hpp"
-#include "sim_firmware.hpp"
+#include "supervisor_fixture.hpp"
 
+namespace saw::test {
 namespace {
 
-using firmware::CycleState;
-using firmware::Fault;
-
-constexpr double kPeriodMs = 5.0;
-
-double ms(float seconds) {
-  return static_cast<double>(seconds) * 1000.0;
-}
-
-// The fixture over any GoogleTest base, so the parameterised suite can derive from
-// TestWithParam directly (single inheritance, as GoogleTest expects).
-template <typename Base>
-class FaultFixture : public Base {
- protected:
-  void SetUp() override { sim_.ready_to_start(); }
-
-  // Drives the cycle into `state` the way an operator would: START and wait (for the cut,
-  // a metre into the log); DONE at the entry for the return to loading; HOLD in the cut;
-  // STOP in the approach.
-  void run_to(CycleState state) {
-    if (state == CycleState::idle) {
-      return;
-    }
-    ASSERT_EQ(sim_.command("START"), "OK");
-    const auto wait_for = [&](CycleState s) {
-      ASSERT_TRUE(sim_.run_until(
-          [&] {
-            return sim_.state() == s &&
-                   (s != CycleState::cut || sim_.plant().truth().cut_position_m > 1.0);
-          },
-          60.0))
-          << "never reached " << firmware::name(s);
-    };
-    switch (state) {
-      case CycleState::return_to_loading:
-        wait_for(CycleState::set_next_board);
-        ASSERT_EQ(sim_.command("DONE"), "OK");
-        break;
-      case CycleState::hold:
-        wait_for(CycleState::cut);
-        ASSERT_EQ(sim_.command("HOLD"), "OK");
-        break;
-      case CycleState::stopped:
-        wait_for(CycleState::approach);
-        ASSERT_EQ(sim_.command("STOP"), "OK");
-        break;
-      default:
-        break;
-    }
-    wait_for(state);
-  }
-
-  bool drive_released() const {
-    const auto c = sim_.board().plant_commands();
-    return !c.drive_forward && !c.drive_reverse;
-  }
-  bool latched(Fault f) const { return (sim_.firmware().status().faults & firmware::bit(f)) != 0U; }
-
-  // Milliseconds until `reaction` holds, at most `limit_ms`; -1 if it never does.
-  int ms_until(const std::function<bool()>& reaction, int limit_ms) {
-    for (int ms = 0; ms <= limit_ms; ++ms) {
-      if (reaction()) {
-        return ms;
-      }
-      sim_.run_for_ms(1);
-    }
-    return -1;
-  }
-  static double budget_ms(Fault f, double extra_ms = 0.0) {
-    return firmware::info(f).latency_periods * kPeriodMs + kPeriodMs + extra_ms;
-  }
-
-  saw::test::SimFirmware sim_{saw::test::paper_scenario()};
-};
-
-using Faults = FaultFixture<testing::Test>;
+using Faults = SupervisorFixture<testing::Test>;
 
 // An emergency stop or a lost drive can happen whatever the carriage does (in the backup
 // the analog regulator drives, and the hard-wired chain stops it without the computer).
@@ -96,10 +22,7 @@ const CycleState kEveryStateItCanOccurIn[] = {
     CycleState::set_next_board, CycleState::return_to_loading,
     CycleState::hold,           CycleState::stopped};
 
-std::string state_name(const testing::TestParamInfo<CycleState>& param_info) {
-  return firmware::name(param_info.param);
-}
-class EmergencyStopInEveryState : public FaultFixture<testing::TestWithParam<CycleState>> {};
+class EmergencyStopInEveryState : public SupervisorFixture<testing::TestWithParam<CycleState>> {};
 
 TEST_P(EmergencyStopInEveryState, DropsTheDriveWithinOnePeriodAndStops) {
   run_to(this->GetParam());
@@ -124,7 +47,7 @@ TEST_P(EmergencyStopInEveryState, DropsTheDriveWithinOnePeriodAndStops) {
 INSTANTIATE_TEST_SUITE_P(States, EmergencyStopInEveryState,
                          testing::ValuesIn(kEveryStateItCanOccurIn), state_name);
 
-class DriveReadyLostInEveryState : public FaultFixture<testing::TestWithParam<CycleState>> {};
+class DriveReadyLostInEveryState : public SupervisorFixture<testing::TestWithParam<CycleState>> {};
 
 TEST_P(DriveReadyLostInEveryState, DropsTheDrive) {
   run_to(this->GetParam());
@@ -139,7 +62,7 @@ TEST_P(DriveReadyLostInEveryState, DropsTheDrive) {
 INSTANTIATE_TEST_SUITE_P(States, DriveReadyLostInEveryState,
                          testing::ValuesIn(kEveryStateItCanOccurIn), state_name);
 
-class OvercurrentWhileCutting : public FaultFixture<testing::TestWithParam<CycleState>> {};
+class OvercurrentWhileCutting : public SupervisorFixture<testing::TestWithParam<CycleState>> {};
 
 TEST_P(OvercurrentWhileCutting, TripsAfterItsTimeAndBrakesToStandstill) {
   run_to(this->GetParam());
@@ -169,7 +92,7 @@ TEST_F(Faults, OvercurrentInTheCutBrakesAtTheBrakingRate) {
   ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
 }
 
-class SawSensorOpenWhileCutting : public FaultFixture<testing::TestWithParam<CycleState>> {};
+class SawSensorOpenWhileCutting : public SupervisorFixture<testing::TestWithParam<CycleState>> {};
 
 TEST_P(SawSensorOpenWhileCutting, HandsOverToTheBackup) {
   run_to(this->GetParam());
@@ -210,7 +133,7 @@ TEST_F(Faults, SawCurrentSensorStuckWhileTheFeedMovesIsDetected) {
   EXPECT_LE(took, ms(firmware::Config{}.sensor_stuck_time_s) + 1000.0);
 }
 
-class TachometerWhileMoving : public FaultFixture<testing::TestWithParam<CycleState>> {};
+class TachometerWhileMoving : public SupervisorFixture<testing::TestWithParam<CycleState>> {};
 
 TEST_P(TachometerWhileMoving, LostDropsTheDrive) {
   run_to(this->GetParam());
@@ -300,7 +223,7 @@ TEST_F(Faults, ASaveThatStallsTheCpuIsNotAnOverrun) {
   EXPECT_TRUE(latched(Fault::loop_overrun));
 }
 
-class RemoteControlSilent : public FaultFixture<testing::TestWithParam<CycleState>> {};
+class RemoteControlSilent : public SupervisorFixture<testing::TestWithParam<CycleState>> {};
 
 TEST_P(RemoteControlSilent, TimesOutAndStops) {
   ASSERT_EQ(sim_.command("REMOTE ON"), "OK remote on");
@@ -328,7 +251,7 @@ INSTANTIATE_TEST_SUITE_P(States, RemoteControlSilent,
                                          CycleState::return_to_entry),
                          state_name);
 
-class MissedLoadDeadline : public FaultFixture<testing::TestWithParam<CycleState>> {};
+class MissedLoadDeadline : public SupervisorFixture<testing::TestWithParam<CycleState>> {};
 
 // A 40 ms window seen twice (the 40 ms interrupt fired again without a new window), and
 // a 40 ms tick that runs over half its period (the 5 ms ticks meanwhile preempt it).
@@ -406,7 +329,7 @@ TEST_F(Faults, RemoteControlWithCommandsKeepsGoing) {
   EXPECT_FALSE(latched(Fault::link_timeout));
 }
 
-class TravelLimitWhileMoving : public FaultFixture<testing::TestWithParam<CycleState>> {};
+class TravelLimitWhileMoving : public SupervisorFixture<testing::TestWithParam<CycleState>> {};
 
 // The end-of-travel switch ahead of the motion: the forward one on the way to the saw,
 // the reverse one on the way back.
@@ -459,3 +382,4 @@ TEST(FaultsAtBoot, ACorruptStoreBootsOnDefaultsAndReportsIt) {
 }
 
 }  // namespace
+}  // namespace saw::test

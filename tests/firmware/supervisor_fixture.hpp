@@ -1,6 +1,7 @@
-// The fixture of the supervisor tests (supervisor_*_test.cpp): the firmware on the virtual
-// sawmill, driven as an operator would, with the helpers that count ticks, shift the
-// loops' deadlines and keep the operator link alive.
+// The fixture of the supervisor and fault tests (supervisor_*_test.cpp, faults_test.cpp):
+// the firmware on the virtual sawmill, driven as an operator would, with the helpers that
+// time a reaction against its budget, count ticks, shift the loops' deadlines and keep the
+// operator link alive.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -32,7 +33,7 @@ class SupervisorFixture : public Base {
  protected:
   void SetUp() override { sim_.ready_to_start(); }
 
-  // Drives the cycle into `state` as an operator would (faults_test.cpp does the same):
+  // Drives the cycle into `state` as an operator would:
   // START and wait (the cut a metre into the log), HOLD in the cut, DONE at the entry for
   // the return to loading, STOP in the approach, BACKUP for the backup.
   void run_to(CycleState state) {
@@ -90,8 +91,8 @@ class SupervisorFixture : public Base {
     }
     return -1;
   }
-  static double budget_ms(Fault f) {
-    return firmware::info(f).latency_periods * kPeriodMs + kPeriodMs;
+  static double budget_ms(Fault f, double extra_ms = 0.0) {
+    return firmware::info(f).latency_periods * kPeriodMs + kPeriodMs + extra_ms;
   }
 
   std::uint64_t speed_ticks() { return sim_.board().speed_loop_timer().fired(); }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "board/sim/sim_board.hpp"
 #include "control/numeric.hpp"
 #include "supervisor_fixture.hpp"
 
@@ -33,19 +34,39 @@ TEST_F(Supervisor, SawSensorShortedToFullScaleHandsOverToTheBackup) {
   EXPECT_FALSE(latched(Fault::saw_current_sensor));
 }
 
-TEST_F(Supervisor, TwoSawSamplesAtTheRailAreAGlitchAndThreeAFault) {
-  auto& saw = sim_.board().saw_current_fake();
+// A channel at a rail: the saw current open (0 A, the unipolar input's bottom), the
+// tachometer past full scale.
+struct RailedChannel {
+  const char* name;
+  board::sim::SimAnalogInput& (board::sim::SimBoard::*fake)();
+  double rail;  // in the channel's physical unit, before the converter
+  Fault fault;
+};
+
+class SamplesAtTheRail : public SupervisorFixture<testing::TestWithParam<RailedChannel>> {};
+
+TEST_P(SamplesAtTheRail, TwoAreAGlitchAndThreeAFault) {
+  auto& input = (sim_.board().*GetParam().fake)();
+  const double rail = GetParam().rail;
   run_ticks(1);
-  saw.set_fault([](double) { return 0.0; });
+  input.set_fault([rail](double) { return rail; });
   run_ticks(2);
-  saw.clear_fault();
+  input.clear_fault();
   sim_.run_for_ms(100);
   EXPECT_FALSE(any_fault());
-  saw.set_fault([](double) { return 0.0; });
+  input.set_fault([rail](double) { return rail; });
   run_ticks(3);
   sim_.run_for_ms(1);
-  EXPECT_TRUE(latched(Fault::saw_current_sensor));
+  EXPECT_TRUE(latched(GetParam().fault));
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Channels, SamplesAtTheRail,
+    testing::Values(RailedChannel{"saw_current", &board::sim::SimBoard::saw_current_fake, 0.0,
+                                  Fault::saw_current_sensor},
+                    RailedChannel{"tachometer", &board::sim::SimBoard::tachometer_fake, 5000.0,
+                                  Fault::tachometer}),
+    [](const testing::TestParamInfo<RailedChannel>& p) { return std::string(p.param.name); });
 
 TEST_F(Supervisor, SawCurrentJustAboveHalfTheNoLoadCurrentIsPlausible) {
   // The rule is a reading below I0 / 2 for 0.2 s; at rest the saw turns at I0 = 18 A.
@@ -112,20 +133,6 @@ TEST_F(Supervisor, TachometerShortedToTheNegativeRailIsCaughtInThreePeriods) {
   sim_.run_for_ms(20);
   EXPECT_EQ(sim_.command("RESET").find("tachometer"), std::string::npos);
   EXPECT_FALSE(latched(Fault::tachometer));
-}
-
-TEST_F(Supervisor, TwoTachometerSamplesAtTheRailAreAGlitchAndThreeAFault) {
-  auto& tach = sim_.board().tachometer_fake();
-  run_ticks(1);
-  tach.set_fault([](double) { return 5000.0; });
-  run_ticks(2);
-  tach.clear_fault();
-  sim_.run_for_ms(100);
-  EXPECT_FALSE(any_fault());
-  tach.set_fault([](double) { return 5000.0; });
-  run_ticks(3);
-  sim_.run_for_ms(1);
-  EXPECT_TRUE(latched(Fault::tachometer));
 }
 
 TEST_F(Supervisor, ATachometerFrozenAtSpeedIsFoundByTheChargeTheDrivePushes) {

@@ -4,9 +4,8 @@
 // with NaN or an infinity, a value beyond each of its bounds, and the bound itself.
 #include <gtest/gtest.h>
 
+#include "at_run_time.hpp"
 #include "fp_traps.hpp"
-
-#include <limits>
 
 #include "identification/forgetting_rls.hpp"
 #include "identification/kj_estimator.hpp"
@@ -19,14 +18,9 @@ using identification::EstimatorStatus;
 using identification::KjEstimator;
 using Config = identification::KjEstimatorConfig<float>;
 
-template <typename T>
-T at_run_time(T value) {
-  volatile T v = value;
-  return v;
-}
-
-constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
-constexpr float kInf = std::numeric_limits<float>::infinity();
+using saw::test::at_run_time;
+using saw::test::kInf;
+using saw::test::kNan;
 constexpr identification::Excitation kCutting{true, false};
 
 EstimatorConfigError error_with(void (*change)(Config&)) {

@@ -78,17 +78,22 @@ class SimAnalogInput final : public hal::AnalogInput {
   // units before the converter (so open, shorted and stuck wiring all look as they do).
   void set_fault(std::function<double(double)> fault) { fault_ = std::move(fault); }
   void clear_fault() { fault_ = nullptr; }
+  // A converter that fails its reads (a conversion timeout): the value is still the real
+  // one, so the failed status is all there is to see.
+  void fail_reads(bool failing) { failing_ = failing; }
 
  private:
   hal::Result<hal::Counts> do_read() override {
     const double plant = plant_signal_();
     const double seen = fault_ ? fault_(plant) : plant;
-    return {scaling_.to_counts(static_cast<float>(seen)), hal::Status::ok};
+    return {scaling_.to_counts(static_cast<float>(seen)),
+            failing_ ? hal::Status::timeout : hal::Status::ok};
   }
 
   std::function<double()> plant_signal_;
   std::function<double(double)> fault_;
   hal::AnalogScaling scaling_;
+  bool failing_ = false;
 };
 
 // The DAC. Counts beyond the converter are refused; every write is recorded.
