@@ -10,6 +10,7 @@ endif()
 
 saw_add_test(support_test SOURCES support/fp_traps_test.cpp)
 
+add_subdirectory(hal)
 add_subdirectory(control)
 add_subdirectory(identification)
 add_subdirectory(plant_sim)

@@ -4,6 +4,7 @@
 #include "hal/digital.hpp"
 #include "hal/parameter_store.hpp"
 #include "hal/services.hpp"
+#include "hal/spsc_ring.hpp"
 #include "hal/status.hpp"
 #include "hal/time.hpp"
 
@@ -29,6 +30,15 @@ static_assert(kBipolar.to_counts(0.0F) == 2048);
 static_assert(kBipolar.to_counts(-1000.0F) == 0);
 static_assert(kBipolar.to_counts(1000.0F) == 4095);
 static_assert(kBipolar.to_physical(2048) == 0.0F);
+
+// The two converter wirings, at their ends and their zero; the bipolar one is kBipolar.
+static_assert(mid_scale(4095) == 2048 && mid_scale(1023) == 512);
+static_assert(bipolar(100.0F, 4095).physical_at_zero == kBipolar.physical_at_zero &&
+              bipolar(100.0F, 4095).physical_per_count == kBipolar.physical_per_count);
+static_assert(bipolar(100.0F, 4095).to_counts(0.0F) == mid_scale(4095));
+static_assert(bipolar(100.0F, 4095).to_physical(0) == -100.0F);
+static_assert(unipolar(80.0F, 4095).to_physical(4095) == 80.0F);
+static_assert(unipolar(80.0F, 4095).to_physical(0) == 0.0F);
 
 }  // namespace
 }  // namespace hal

@@ -94,11 +94,7 @@ void CmsdkUart::write_blocking(const char* text) {
 }
 
 std::size_t CmsdkUart::do_read(std::uint8_t* buffer, std::size_t capacity) {
-  std::size_t n = 0;
-  while (n < capacity && rx_.pop(buffer[n])) {
-    ++n;
-  }
-  return n;
+  return rx_.pop(buffer, capacity);
 }
 
 hal::Status CmsdkTimer::do_start(hal::Duration period, hal::Callback callback) {

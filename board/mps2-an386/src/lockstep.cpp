@@ -50,35 +50,19 @@ bool LockstepWatchdog::expired() {
 }
 
 void FrameSerial::receive(const std::uint8_t* data, std::size_t size) {
-  for (std::size_t i = 0; i < size; ++i) {
-    if (!rx_.push(data[i])) {
-      ++dropped_;
-    }
-  }
+  dropped_ += static_cast<std::uint32_t>(size - rx_.push(data, size));
 }
 
 std::size_t FrameSerial::take(std::uint8_t* out, std::size_t capacity) {
-  std::size_t n = 0;
-  while (n < capacity && tx_.pop(out[n])) {
-    ++n;
-  }
-  return n;
+  return tx_.pop(out, capacity);
 }
 
 std::size_t FrameSerial::do_write(const std::uint8_t* data, std::size_t size) {
-  std::size_t n = 0;
-  while (n < size && tx_.push(data[n])) {
-    ++n;
-  }
-  return n;
+  return tx_.push(data, size);
 }
 
 std::size_t FrameSerial::do_read(std::uint8_t* buffer, std::size_t capacity) {
-  std::size_t n = 0;
-  while (n < capacity && rx_.pop(buffer[n])) {
-    ++n;
-  }
-  return n;
+  return rx_.pop(buffer, capacity);
 }
 
 }  // namespace board::mps2

@@ -14,6 +14,7 @@
 #include "board/mps2/ram_flash.hpp"
 #include "board/mps2/reset_cause.hpp"
 #include "board/mps2/vectors.hpp"
+#include "board/mps2/wiring.hpp"
 #include "firmware/firmware.hpp"
 #include "mps2_checks.hpp"
 
@@ -81,25 +82,17 @@ extern "C" int saw_main() {
   line[at] = '\n';
   operator_uart.write_blocking(line);
 
-  static ImageAnalogInput saw_current(pins, 0);
-  static ImageAnalogInput tachometer(pins, 1);
-  static ImageAnalogInput armature_current(pins, 2);
-  static ImageAnalogOutput drive_reference(pins);
-  static ImageDigitalOutput outputs[4] = {{pins, 0}, {pins, 1}, {pins, 2}, {pins, 3}};
-  static ImageDigitalInput inputs[8] = {{pins, 0}, {pins, 1}, {pins, 2}, {pins, 3},
-                                        {pins, 4}, {pins, 5}, {pins, 6}, {pins, 7}};
+  static PinWiring wiring(pins);
   static CmsdkWatchdog watchdog;
   static RamFlashStore store(flash_cells);
   static firmware::ProductionLog production_log;
-  static const firmware::Io io{saw_current, tachometer,  armature_current, drive_reference,
-                               outputs[0],  outputs[1],  outputs[2],       outputs[3],
-                               inputs[0],   inputs[1],   inputs[2],        inputs[3],
-                               inputs[4],   inputs[5],   inputs[6],        inputs[7],
-                               clock,       speed_timer, load_timer,       operator_uart,
-                               watchdog,    store};
-  static const firmware::Scaling scaling{kSawCurrentScaling, kTachometerScaling,
-                                         kArmatureCurrentScaling, kDriveReferenceScaling};
-  static firmware::Firmware fw(io, scaling, production_log);
+  static const firmware::Io io = wiring.io({.clock = clock,
+                                            .speed_timer = speed_timer,
+                                            .load_timer = load_timer,
+                                            .link = operator_uart,
+                                            .watchdog = watchdog,
+                                            .store = store});
+  static firmware::Firmware fw(io, kScaling, production_log);
 
   board::mps2::checks::at_boot(cause, pins);
   board::mps2::checks::install(speed_timer, load_timer, clock, pins);

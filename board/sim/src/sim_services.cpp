@@ -3,27 +3,6 @@
 
 namespace board::sim {
 
-std::size_t ByteQueue::push(const std::uint8_t* data, std::size_t size) {
-  std::size_t pushed = 0;
-  while (pushed < size && size_ < bytes_.size()) {
-    bytes_[(first_ + size_) % bytes_.size()] = data[pushed];
-    ++size_;
-    ++pushed;
-  }
-  return pushed;
-}
-
-std::size_t ByteQueue::pop(std::uint8_t* buffer, std::size_t capacity) {
-  std::size_t popped = 0;
-  while (popped < capacity && size_ > 0) {
-    buffer[popped] = bytes_[first_];
-    first_ = (first_ + 1) % bytes_.size();
-    --size_;
-    ++popped;
-  }
-  return popped;
-}
-
 std::size_t SimSerialPort::inject(const std::vector<std::uint8_t>& bytes) {
   return to_firmware_.push(bytes.data(), bytes.size());
 }

@@ -37,7 +37,7 @@ constexpr hal::Result<AdcSampleTimes> kSampleTimes = sample_times();
 static_assert(kJsqr.ok() && kSampleTimes.ok(), "channels and codes within RM0090's fields");
 
 // The DAC's code for 0 A, on the pin from the moment the channel is enabled.
-constexpr auto kDacZeroCounts = static_cast<hal::Counts>(kBipolarZeroCounts);
+constexpr hal::Counts kDacZeroCounts = hal::mid_scale(kConverterMaxCounts);
 
 }  // namespace
 

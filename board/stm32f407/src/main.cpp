@@ -179,15 +179,32 @@ extern "C" int saw_main() {
   static IndependentWatchdog watchdog;
   static FlashParameterStore store(clock, watchdog);
 
-  static const firmware::Io io{saw_current,   tachometer,    armature_current, drive_reference,
-                               drive_forward, drive_reverse, computer_select,  alarm,
-                               inputs[0],     inputs[1],     inputs[2],        inputs[3],
-                               inputs[4],     inputs[5],     inputs[6],        inputs[7],
-                               clock,         speed_timer,   load_timer,       link,
-                               watchdog,      store};
-  static const firmware::Scaling scaling{kSawCurrentInput.scaling, kTachometerInput.scaling,
-                                         kArmatureCurrentInput.scaling,
-                                         kDriveReferenceOutput.scaling};
+  static const firmware::Io io{.saw_current = saw_current,
+                               .tachometer = tachometer,
+                               .armature_current = armature_current,
+                               .drive_reference = drive_reference,
+                               .drive_forward = drive_forward,
+                               .drive_reverse = drive_reverse,
+                               .computer_select = computer_select,
+                               .alarm = alarm,
+                               .emergency_stop = inputs[0],
+                               .drive_ready = inputs[1],
+                               .at_loading = inputs[2],
+                               .at_entry = inputs[3],
+                               .log_face = inputs[4],
+                               .tail = inputs[5],
+                               .forward_limit = inputs[6],
+                               .reverse_limit = inputs[7],
+                               .clock = clock,
+                               .speed_timer = speed_timer,
+                               .load_timer = load_timer,
+                               .link = link,
+                               .watchdog = watchdog,
+                               .store = store};
+  static const firmware::Scaling scaling{.saw_current = kSawCurrentInput.scaling,
+                                         .tachometer = kTachometerInput.scaling,
+                                         .armature_current = kArmatureCurrentInput.scaling,
+                                         .drive_reference = kDriveReferenceOutput.scaling};
   static firmware::Firmware fw(io, scaling, production_log(lost_ram));
 
   if (fw.start() != hal::Status::ok) {

@@ -66,10 +66,7 @@ std::size_t Usart::do_write(const std::uint8_t* data, std::size_t size) {
   if (!started_) {
     return 0;
   }
-  std::size_t queued = 0;
-  while (queued < size && tx_.push(data[queued])) {
-    ++queued;
-  }
+  const std::size_t queued = tx_.push(data, size);
   if (queued > 0U) {
     // A read-modify-write against the interrupt, which may clear TXEIE in between: then
     // this write sets it again and the interrupt finds the new bytes. Either way TXEIE
@@ -93,11 +90,7 @@ std::size_t Usart::write_blocking(const char* text, std::size_t size) {
 }
 
 std::size_t Usart::do_read(std::uint8_t* buffer, std::size_t capacity) {
-  std::size_t taken = 0;
-  while (taken < capacity && rx_.pop(buffer[taken])) {
-    ++taken;
-  }
-  return taken;
+  return rx_.pop(buffer, capacity);
 }
 
 }  // namespace board::stm32f407

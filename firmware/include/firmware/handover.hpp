@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "hal/spsc_ring.hpp"
+
 namespace firmware {
 
 // Writer of LOWER priority than the reader (40 ms -> 5 ms, background -> 40 ms).
@@ -91,45 +93,25 @@ class SeqLock {
   std::atomic<std::uint32_t> sequence_{0};
 };
 
-// Single-producer single-consumer ring of fixed capacity, safe whichever side has the
-// higher priority: each index is written by one side only.
+// Records from one context to another, in order: the project's one ring
+// (hal/spsc_ring.hpp), safe whichever side has the higher priority, with a count of the
+// records that found it full. A producer never waits for its consumer.
 template <typename T, std::size_t kCapacity>
 class SpscQueue {
-  static_assert((kCapacity & (kCapacity - 1U)) == 0U, "capacity must be a power of two");
-
  public:
   bool push(const T& value) {
-    const std::uint32_t head = head_.load(std::memory_order_relaxed);
-    const std::uint32_t tail = tail_.load(std::memory_order_acquire);
-    if (head - tail >= kCapacity) {
-      dropped_.fetch_add(1U, std::memory_order_relaxed);
-      return false;
+    if (ring_.push(value)) {
+      return true;
     }
-    items_[head % kCapacity] = value;
-    std::atomic_signal_fence(std::memory_order_release);
-    head_.store(head + 1U, std::memory_order_release);
-    return true;
+    dropped_.fetch_add(1U, std::memory_order_relaxed);
+    return false;
   }
-  bool pop(T& out) {
-    const std::uint32_t tail = tail_.load(std::memory_order_relaxed);
-    const std::uint32_t head = head_.load(std::memory_order_acquire);
-    if (tail == head) {
-      return false;
-    }
-    std::atomic_signal_fence(std::memory_order_acquire);
-    out = items_[tail % kCapacity];
-    tail_.store(tail + 1U, std::memory_order_release);
-    return true;
-  }
+  bool pop(T& out) { return ring_.pop(out); }
   std::uint32_t dropped() const { return dropped_.load(std::memory_order_relaxed); }
-  bool empty() const {
-    return head_.load(std::memory_order_acquire) == tail_.load(std::memory_order_acquire);
-  }
+  bool empty() const { return ring_.empty(); }
 
  private:
-  T items_[kCapacity] = {};
-  std::atomic<std::uint32_t> head_{0};
-  std::atomic<std::uint32_t> tail_{0};
+  hal::SpscRing<T, kCapacity> ring_;
   std::atomic<std::uint32_t> dropped_{0};
 };
 

@@ -45,6 +45,22 @@ struct AnalogScaling {
   }
 };
 
+// The two wirings of a converter of `max_counts` steps (2^n - 1), written once for every
+// board. Unipolar: 0 at count 0, +full scale at the top count. Bipolar: zero at mid-scale,
+// (max_counts + 1) / 2, and -full scale at count 0, so +full scale is one count beyond
+// the top (a two's complement range).
+constexpr Counts mid_scale(Counts max_counts) {
+  return static_cast<Counts>((static_cast<unsigned>(max_counts) + 1U) / 2U);
+}
+constexpr AnalogScaling unipolar(float full_scale, Counts max_counts) {
+  return {0.0F, full_scale / static_cast<float>(max_counts), max_counts};
+}
+constexpr AnalogScaling bipolar(float full_scale, Counts max_counts) {
+  const auto zero_counts = static_cast<float>(mid_scale(max_counts));
+  const float per_count = full_scale / zero_counts;
+  return {-zero_counts * per_count, per_count, max_counts};
+}
+
 class AnalogInput {
  public:
   // One conversion, in counts. Fails if the converter is not running or times out.

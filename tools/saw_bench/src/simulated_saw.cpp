@@ -15,8 +15,10 @@ constexpr hal::Polarity kWireOutputPolarity[] = {sim::kDriveForwardPolarity,
 }  // namespace
 
 firmware::Scaling sim_scaling() {
-  return {board::sim::kSawCurrentScaling, board::sim::kTachometerScaling,
-          board::sim::kArmatureCurrentScaling, board::sim::kDriveReferenceScaling};
+  return {.saw_current = board::sim::kSawCurrentScaling,
+          .tachometer = board::sim::kTachometerScaling,
+          .armature_current = board::sim::kArmatureCurrentScaling,
+          .drive_reference = board::sim::kDriveReferenceScaling};
 }
 
 SimulatedSaw::SimulatedSaw(const plant_sim::Scenario& scenario, const plant_sim::PlantConfig& plant,
@@ -92,14 +94,28 @@ void SimulatedSaw::pil_tick() {
 
 firmware::Io SimulatedSaw::io() {
   auto& b = board_;
-  return {b.saw_current(),       b.tachometer(),    b.armature_current(),
-          b.drive_reference(),   b.drive_forward(), b.drive_reverse(),
-          b.computer_select(),   b.alarm(),         b.emergency_stop(),
-          b.drive_ready(),       b.at_loading(),    b.at_entry(),
-          b.log_face_at_blade(), b.tail_at_blade(), b.forward_limit(),
-          b.reverse_limit(),     b.clock(),         b.speed_loop_timer(),
-          b.load_loop_timer(),   b.operator_link(), b.watchdog(),
-          b.parameter_store()};
+  return {.saw_current = b.saw_current(),
+          .tachometer = b.tachometer(),
+          .armature_current = b.armature_current(),
+          .drive_reference = b.drive_reference(),
+          .drive_forward = b.drive_forward(),
+          .drive_reverse = b.drive_reverse(),
+          .computer_select = b.computer_select(),
+          .alarm = b.alarm(),
+          .emergency_stop = b.emergency_stop(),
+          .drive_ready = b.drive_ready(),
+          .at_loading = b.at_loading(),
+          .at_entry = b.at_entry(),
+          .log_face = b.log_face_at_blade(),
+          .tail = b.tail_at_blade(),
+          .forward_limit = b.forward_limit(),
+          .reverse_limit = b.reverse_limit(),
+          .clock = b.clock(),
+          .speed_timer = b.speed_loop_timer(),
+          .load_timer = b.load_loop_timer(),
+          .link = b.operator_link(),
+          .watchdog = b.watchdog(),
+          .store = b.parameter_store()};
 }
 
 hal::Status SimulatedSaw::boot() {

@@ -77,18 +77,10 @@ inline constexpr std::size_t kParameterSectors = 2;
 
 // The wiring to the plant: 12-bit converters, the same as board/sim's.
 inline constexpr hal::Counts kConverterMaxCounts = 4095;
-inline constexpr float kBipolarZeroCounts = 2048.0F;
-constexpr hal::AnalogScaling unipolar(float full_scale) {
-  return {0.0F, full_scale / static_cast<float>(kConverterMaxCounts), kConverterMaxCounts};
-}
-constexpr hal::AnalogScaling bipolar(float full_scale) {
-  const float per_count = full_scale / kBipolarZeroCounts;
-  return {-kBipolarZeroCounts * per_count, per_count, kConverterMaxCounts};
-}
-inline constexpr hal::AnalogScaling kSawCurrentScaling = unipolar(80.0F);       // A
-inline constexpr hal::AnalogScaling kTachometerScaling = bipolar(2000.0F);      // rpm
-inline constexpr hal::AnalogScaling kArmatureCurrentScaling = bipolar(100.0F);  // A
-inline constexpr hal::AnalogScaling kDriveReferenceScaling = bipolar(100.0F);   // A
+inline constexpr auto kSawCurrentScaling = hal::unipolar(80.0F, kConverterMaxCounts);       // A
+inline constexpr auto kTachometerScaling = hal::bipolar(2000.0F, kConverterMaxCounts);      // rpm
+inline constexpr auto kArmatureCurrentScaling = hal::bipolar(100.0F, kConverterMaxCounts);  // A
+inline constexpr auto kDriveReferenceScaling = hal::bipolar(100.0F, kConverterMaxCounts);   // A
 
 // Pin polarity, in the order of the PIL frame's bit masks (pil_frame.hpp).
 inline constexpr hal::Polarity kOutputPolarity[] = {

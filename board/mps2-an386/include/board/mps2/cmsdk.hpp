@@ -3,49 +3,14 @@
 // System Design Kit Technical Reference Manual (ARM DDI 0479).
 #pragma once
 
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 
 #include "board/mps2/board.hpp"
 #include "hal/services.hpp"
+#include "hal/spsc_ring.hpp"
 
 namespace board::mps2 {
-
-// A single-producer single-consumer byte ring: the receive interrupt fills it, the
-// main loop empties it (and the other way round for transmission).
-template <std::size_t N>
-class ByteRing {
-  static_assert((N & (N - 1U)) == 0U, "a power of two, so the indices wrap by masking");
-
- public:
-  bool push(std::uint8_t b) {
-    const std::uint32_t head = head_.load(std::memory_order_relaxed);
-    if (head - tail_.load(std::memory_order_acquire) >= N) {
-      return false;
-    }
-    bytes_[head & (N - 1U)] = b;
-    head_.store(head + 1U, std::memory_order_release);
-    return true;
-  }
-  bool pop(std::uint8_t& b) {
-    const std::uint32_t tail = tail_.load(std::memory_order_relaxed);
-    if (head_.load(std::memory_order_acquire) == tail) {
-      return false;
-    }
-    b = bytes_[tail & (N - 1U)];
-    tail_.store(tail + 1U, std::memory_order_release);
-    return true;
-  }
-  std::size_t size() const {
-    return head_.load(std::memory_order_acquire) - tail_.load(std::memory_order_acquire);
-  }
-
- private:
-  std::uint8_t bytes_[N] = {};
-  std::atomic<std::uint32_t> head_{0};
-  std::atomic<std::uint32_t> tail_{0};
-};
 
 // CMSDK UART: a one-byte receive holding register, drained by its receive interrupt
 // (or by polling, on the bench link) into a ring. Transmission writes what the
@@ -67,7 +32,7 @@ class CmsdkUart final : public hal::SerialPort {
   std::size_t do_read(std::uint8_t* buffer, std::size_t capacity) override;
 
   std::uintptr_t base_;
-  ByteRing<kOperatorRxRingBytes> rx_{};
+  hal::SpscRing<std::uint8_t, kOperatorRxRingBytes> rx_{};
   std::uint32_t overruns_ = 0;
 };
 

@@ -8,6 +8,7 @@
 
 #include "board/mps2/cmsdk.hpp"
 #include "hal/services.hpp"
+#include "hal/spsc_ring.hpp"
 
 namespace board::mps2 {
 
@@ -72,8 +73,8 @@ class FrameSerial final : public hal::SerialPort {
   std::size_t do_write(const std::uint8_t* data, std::size_t size) override;
   std::size_t do_read(std::uint8_t* buffer, std::size_t capacity) override;
 
-  ByteRing<kOperatorRxRingBytes> rx_{};
-  ByteRing<kOperatorTxRingBytes> tx_{};
+  hal::SpscRing<std::uint8_t, kOperatorRxRingBytes> rx_{};
+  hal::SpscRing<std::uint8_t, kOperatorTxRingBytes> tx_{};
   std::uint32_t dropped_ = 0;
 };
 

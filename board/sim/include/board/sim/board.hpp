@@ -24,26 +24,18 @@ static_assert(kSpeedLoopPeriod % kPlantStep == hal::Duration{}, "5 ms is whole p
 
 // 12-bit converters.
 inline constexpr hal::Counts kConverterMaxCounts = 4095;
-inline constexpr float kBipolarZeroCounts = 2048.0F;
-
-constexpr hal::AnalogScaling unipolar(float full_scale) {
-  return {0.0F, full_scale / static_cast<float>(kConverterMaxCounts), kConverterMaxCounts};
-}
-// Zero at count 2048; +full scale is one count beyond the top.
-constexpr hal::AnalogScaling bipolar(float full_scale) {
-  const float per_count = full_scale / kBipolarZeroCounts;
-  return {-kBipolarZeroCounts * per_count, per_count, kConverterMaxCounts};
-}
 
 // Saw motor current transducer (RMS output): 0..80 A, 19.5 mA per count.
-inline constexpr hal::AnalogScaling kSawCurrentScaling = unipolar(80.0F);
+inline constexpr hal::AnalogScaling kSawCurrentScaling = hal::unipolar(80.0F, kConverterMaxCounts);
 // Tachogenerator through its divider: +-2000 rpm, 0.98 rpm per count.
-inline constexpr hal::AnalogScaling kTachometerScaling = bipolar(2000.0F);
+inline constexpr hal::AnalogScaling kTachometerScaling = hal::bipolar(2000.0F, kConverterMaxCounts);
 // DC armature current shunt amplifier: +-100 A, 49 mA per count.
-inline constexpr hal::AnalogScaling kArmatureCurrentScaling = bipolar(100.0F);
+inline constexpr hal::AnalogScaling kArmatureCurrentScaling =
+    hal::bipolar(100.0F, kConverterMaxCounts);
 // DAC: the current-loop reference (the speed PI's output), +-100 A. At reset it reads
 // 0 counts, -100 A: the select relay, de-energised at reset, keeps it off the drive.
-inline constexpr hal::AnalogScaling kDriveReferenceScaling = bipolar(100.0F);
+inline constexpr hal::AnalogScaling kDriveReferenceScaling =
+    hal::bipolar(100.0F, kConverterMaxCounts);
 
 // Opto-isolated outputs; every pin is low out of reset. The drive outputs are
 // energised to act, so a reset leaves the drive off with the analog backup selected.

@@ -3,7 +3,6 @@
 // reports a missed service.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -11,6 +10,7 @@
 
 #include "board/sim/board.hpp"
 #include "hal/services.hpp"
+#include "hal/spsc_ring.hpp"
 
 namespace board::sim {
 
@@ -83,19 +83,6 @@ class SimTimer final : public hal::PeriodicTimer {
   int depth_ = 0;
 };
 
-// A fixed-capacity byte ring.
-class ByteQueue {
- public:
-  std::size_t push(const std::uint8_t* data, std::size_t size);
-  std::size_t pop(std::uint8_t* buffer, std::size_t capacity);
-  std::size_t size() const { return size_; }
-
- private:
-  std::array<std::uint8_t, kSerialQueueBytes> bytes_{};
-  std::size_t first_ = 0;
-  std::size_t size_ = 0;
-};
-
 // The operator link. The test (or the bench) is the other end of the cable.
 class SimSerialPort final : public hal::SerialPort {
  public:
@@ -111,8 +98,8 @@ class SimSerialPort final : public hal::SerialPort {
     return to_firmware_.pop(buffer, capacity);
   }
 
-  ByteQueue to_firmware_;
-  ByteQueue from_firmware_;
+  hal::SpscRing<std::uint8_t, kSerialQueueBytes> to_firmware_;
+  hal::SpscRing<std::uint8_t, kSerialQueueBytes> from_firmware_;
   std::uint64_t overflowed_ = 0;
 };
 

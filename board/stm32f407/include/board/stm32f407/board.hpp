@@ -99,16 +99,7 @@ inline constexpr Pin kForwardLimitPin{Port::e, 6U, hal::Polarity::active_low};
 inline constexpr Pin kReverseLimitPin{Port::e, 7U, hal::Polarity::active_low};
 
 // --- Analog ---------------------------------------------------------------------------
-inline constexpr hal::Counts kConverterMaxCounts = 4095;
-inline constexpr float kBipolarZeroCounts = 2048.0F;
-constexpr hal::AnalogScaling unipolar(float full_scale) {
-  return {0.0F, full_scale / static_cast<float>(kConverterMaxCounts), kConverterMaxCounts};
-}
-// Zero at count 2048; +full scale is one count beyond the top.
-constexpr hal::AnalogScaling bipolar(float full_scale) {
-  const float per_count = full_scale / kBipolarZeroCounts;
-  return {-kBipolarZeroCounts * per_count, per_count, kConverterMaxCounts};
-}
+inline constexpr hal::Counts kConverterMaxCounts = 4095;  // 12-bit ADC and DAC
 
 struct AnalogPin {
   Pin pin;               // polarity unused
@@ -118,11 +109,17 @@ struct AnalogPin {
 // ADC1 injected group, converted in this order into JDR1..JDR3. The 0..3.3 V inputs come
 // through the signal-conditioning stage, whose 10 kOhm anti-alias resistor is the source.
 inline constexpr AnalogPin kSawCurrentInput{
-    {Port::c, 0U, hal::Polarity::active_high}, 10U, unipolar(80.0F)};  // 0..80 A, 19.5 mA per count
+    {Port::c, 0U, hal::Polarity::active_high},
+    10U,
+    hal::unipolar(80.0F, kConverterMaxCounts)};  // 0..80 A, 19.5 mA per count
 inline constexpr AnalogPin kTachometerInput{
-    {Port::c, 1U, hal::Polarity::active_high}, 11U, bipolar(2000.0F)};  // +-2000 rpm
+    {Port::c, 1U, hal::Polarity::active_high},
+    11U,
+    hal::bipolar(2000.0F, kConverterMaxCounts)};  // +-2000 rpm
 inline constexpr AnalogPin kArmatureCurrentInput{
-    {Port::c, 2U, hal::Polarity::active_high}, 12U, bipolar(100.0F)};  // +-100 A
+    {Port::c, 2U, hal::Polarity::active_high},
+    12U,
+    hal::bipolar(100.0F, kConverterMaxCounts)};  // +-100 A
 // DAC channel 1 on PA4 (fixed by the chip): the current reference, +-100 A. At reset the
 // DAC is off; the select relay, de-energised, keeps the reference off the drive. The
 // driver writes mid-scale (0 A) before enabling the channel.
@@ -134,7 +131,7 @@ inline constexpr AnalogPin kArmatureCurrentInput{
 // 100 A, which this board delivers only up to about +-88 A. The firmware's limits are
 // left as they are (the simulated board has no such range).
 inline constexpr AnalogPin kDriveReferenceOutput{
-    {Port::a, 4U, hal::Polarity::active_high}, 1U, bipolar(100.0F)};
+    {Port::a, 4U, hal::Polarity::active_high}, 1U, hal::bipolar(100.0F, kConverterMaxCounts)};
 inline constexpr std::uint32_t kVddaMv = 3300U;
 inline constexpr std::uint32_t kDacBufferHeadroomMv = 200U;
 // The codes nearest to the two ends of the buffer's linear range.

@@ -10,43 +10,12 @@
 
 #include "board/stm32f407/board.hpp"
 #include "hal/services.hpp"
+#include "hal/spsc_ring.hpp"
 
 namespace board::stm32f407 {
 
-// Single producer, single consumer: each index has one writer context; the acquire and
-// release pair makes the byte visible before its index.
-template <std::size_t N>
-class ByteRing {
-  static_assert(N != 0U && (N & (N - 1U)) == 0U, "a power of two, so the indices wrap by masking");
-
- public:
-  bool push(std::uint8_t b) {
-    const std::uint32_t head = head_.load(std::memory_order_relaxed);
-    if (head - tail_.load(std::memory_order_acquire) >= N) {
-      return false;
-    }
-    bytes_[head & (N - 1U)] = b;
-    head_.store(head + 1U, std::memory_order_release);
-    return true;
-  }
-  bool pop(std::uint8_t& b) {
-    const std::uint32_t tail = tail_.load(std::memory_order_relaxed);
-    if (head_.load(std::memory_order_acquire) == tail) {
-      return false;
-    }
-    b = bytes_[tail & (N - 1U)];
-    tail_.store(tail + 1U, std::memory_order_release);
-    return true;
-  }
-
- private:
-  std::uint8_t bytes_[N] = {};
-  std::atomic<std::uint32_t> head_{0};
-  std::atomic<std::uint32_t> tail_{0};
-};
-
-using LinkRxRing = ByteRing<kLinkRxRingBytes>;
-using LinkTxRing = ByteRing<kLinkTxRingBytes>;
+using LinkRxRing = hal::SpscRing<std::uint8_t, kLinkRxRingBytes>;
+using LinkTxRing = hal::SpscRing<std::uint8_t, kLinkTxRingBytes>;
 
 class Usart final : public hal::SerialPort {
  public:
