@@ -64,6 +64,7 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 add_subdirectory(board)
 if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(tools/rig)
   add_subdirectory(tools/saw_bench)
 endif()
 

@@ -61,8 +61,8 @@ TEST(FaultMatrix, CoversEveryPhaseAndEverySupervisedFault) {
 // The checks are not a formality: a case whose expectation is wrong fails, on the
 // reaction, on its latency budget, and on the fault it names.
 TEST(FaultMatrix, AWrongExpectationFails) {
-  const auto estop = [](bench::SimulatedSaw& s) { s.plant().console().emergency_stop = true; };
-  const auto release = [](bench::SimulatedSaw& s) { s.plant().console().emergency_stop = false; };
+  const auto estop = [](rig::SimulatedSaw& s) { s.plant().console().emergency_stop = true; };
+  const auto release = [](rig::SimulatedSaw& s) { s.plant().console().emergency_stop = false; };
   const FaultCase wrong_reaction{
       "e-stop", Phase::cut, Observed::backup, firmware::Fault::emergency_stop, 100.0, 500.0, estop,
       release,  nullptr,    nullptr};
@@ -89,7 +89,7 @@ TEST(FaultMatrix, AWrongExpectationFails) {
   FaultCase fine = wrong_reaction;
   fine.expected = Observed::none;
   fine.expected_fault.reset();
-  fine.inject = [](bench::SimulatedSaw&) {};
+  fine.inject = [](rig::SimulatedSaw&) {};
   fine.clear = nullptr;
   EXPECT_TRUE(bench::run_case(fine, saw::test::paper_scenario()).pass);
 }

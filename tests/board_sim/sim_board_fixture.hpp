@@ -1,26 +1,32 @@
-// A simulated board in front of a quiet uniform log, for the fake tests.
+// A machine for the simulated board's own tests: fixed signals and inputs the test sets,
+// and a record of the steps it was given. No physics: the board is tested alone.
 #pragma once
 
-#include "board/sim/sim_board.hpp"
-#include "plant_sim/scenario.hpp"
+#include <cstdint>
+
+#include "board/sim/machine.hpp"
 
 namespace saw::test {
 
-inline plant_sim::Scenario quiet_scenario() {
-  plant_sim::Scenario s;
-  s.name = "quiet";
-  s.log = {4.0, 30.0, 30.0, 1.0, {}, {}};
-  s.saw = {17.9, 18.0, 0.001196, 0.15};
-  s.sensors = {0.0, 1};
-  return s;
-}
+class FakeMachine final : public board::sim::Machine {
+ public:
+  double signals[3] = {0.0, 0.0, 0.0};  // by AnalogChannel
+  bool inputs[8] = {};                  // by InputPin
+  std::uint64_t steps = 0;
+  board::sim::OutputState last_outputs{};
 
-// No measurement noise at all, so ADC readings are exact.
-inline plant_sim::PlantConfig noiseless() {
-  plant_sim::PlantConfig c;
-  c.measurement.armature_current_noise_a = 0.0;
-  c.measurement.tach_ripple_fraction = 0.0;
-  return c;
-}
+  void set(board::sim::AnalogChannel c, double value) { signals[static_cast<int>(c)] = value; }
+  void set(board::sim::InputPin p, bool active) { inputs[static_cast<int>(p)] = active; }
+
+ private:
+  void do_step(const board::sim::OutputState& outputs) override {
+    ++steps;
+    last_outputs = outputs;
+  }
+  double do_signal(board::sim::AnalogChannel c) const override {
+    return signals[static_cast<int>(c)];
+  }
+  bool do_active(board::sim::InputPin p) const override { return inputs[static_cast<int>(p)]; }
+};
 
 }  // namespace saw::test

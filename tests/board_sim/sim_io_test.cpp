@@ -1,4 +1,5 @@
-// The simulated board's I/O fakes: polarity, scaling, recording.
+// The simulated board's I/O fakes: polarity, scaling, recording, and what the machine
+// wired to the board sees of them (a fake machine; tests/rig wires the virtual sawmill).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,15 +9,18 @@
 
 namespace {
 
+using board::sim::AnalogChannel;
+using board::sim::InputPin;
 using board::sim::Output;
 using board::sim::SimBoard;
 using hal::Level;
 using hal::State;
 
-TEST(SimDigitalOutput, PolarityIsHonouredAndReachesThePlant) {
-  SimBoard b(saw::test::quiet_scenario());
+TEST(SimDigitalOutput, PolarityIsHonouredAndReachesTheMachine) {
+  saw::test::FakeMachine m;
+  SimBoard b(m);
   // Out of reset every pin is low: drive off, backup selected, and (active-low) alarm on.
-  auto c = b.plant_commands();
+  auto c = b.outputs();
   EXPECT_FALSE(c.drive_forward);
   EXPECT_FALSE(c.drive_reverse);
   EXPECT_FALSE(c.computer_selected);
@@ -24,7 +28,7 @@ TEST(SimDigitalOutput, PolarityIsHonouredAndReachesThePlant) {
   ASSERT_EQ(b.alarm().set_inactive(), hal::Status::ok);
   ASSERT_EQ(b.drive_forward().set_active(), hal::Status::ok);
   ASSERT_EQ(b.computer_select().set_active(), hal::Status::ok);
-  c = b.plant_commands();
+  c = b.outputs();
   EXPECT_FALSE(c.alarm);
   EXPECT_TRUE(c.drive_forward);
   EXPECT_TRUE(c.computer_selected);
@@ -34,10 +38,15 @@ TEST(SimDigitalOutput, PolarityIsHonouredAndReachesThePlant) {
   EXPECT_EQ(b.output_events()[0].level, Level::high);
   EXPECT_EQ(b.output_events()[1].output, Output::drive_forward);
   EXPECT_EQ(b.output_events()[1].level, Level::high);
+  b.advance(board::sim::kPlantStep);
+  EXPECT_EQ(m.steps, 1U);
+  EXPECT_TRUE(m.last_outputs.drive_forward) << "the machine steps with the outputs as they are";
+  EXPECT_FALSE(m.last_outputs.alarm);
 }
 
 TEST(SimDigitalOutput, EventsAreRecordedInOrderWithTheirTimes) {
-  SimBoard b(saw::test::quiet_scenario());
+  saw::test::FakeMachine m;
+  SimBoard b(m);
   b.advance(hal::Duration::milliseconds(5));
   b.drive_forward().set_active();
   b.advance(hal::Duration::milliseconds(10));
@@ -74,30 +83,33 @@ TEST(SimDigitalInput, WiringAndConfiguredPolarityCombine) {
   EXPECT_EQ(misconfigured.state().value, State::inactive);
 }
 
-TEST(SimDigitalInput, BoardInputsReportThePlant) {
-  SimBoard b(saw::test::quiet_scenario());
-  EXPECT_EQ(b.at_loading().state().value, State::active);
-  EXPECT_EQ(b.at_entry().state().value, State::inactive);
+TEST(SimDigitalInput, BoardInputsReportTheMachine) {
+  saw::test::FakeMachine m;
+  SimBoard b(m);
   EXPECT_EQ(b.emergency_stop().state().value, State::inactive);
-  EXPECT_EQ(b.drive_ready().state().value, State::active);
-  EXPECT_EQ(b.forward_limit().state().value, State::inactive);
-  b.plant().console().emergency_stop = true;
+  m.set(InputPin::emergency_stop, true);
   EXPECT_EQ(b.emergency_stop().state().value, State::active);
-  EXPECT_EQ(b.drive_ready().state().value, State::inactive);  // the chain feeds the drive
-  b.plant().console().emergency_stop = false;
-  b.plant().drive().set_faulted(true);
-  EXPECT_EQ(b.drive_ready().state().value, State::inactive);
+  m.set(InputPin::at_entry, true);
+  EXPECT_EQ(b.at_entry().state().value, State::active);
+  EXPECT_EQ(b.at_loading().state().value, State::inactive);
+  m.set(InputPin::forward_limit, true);
+  EXPECT_EQ(b.forward_limit().state().value, State::active);
 }
 
-TEST(SimAnalogInput, ConvertsWithTheBoardScaling) {
-  SimBoard b(saw::test::quiet_scenario(), saw::test::noiseless());
-  // Idle: 18 A no-load current, 0 rpm, 0 A armature.
+TEST(SimAnalogInput, ConvertsTheMachinesSignalWithTheBoardScaling) {
+  saw::test::FakeMachine m;
+  SimBoard b(m);
+  m.set(AnalogChannel::saw_current, 18.0);
   const auto saw = b.saw_current().read();
   ASSERT_TRUE(saw.ok());
   EXPECT_EQ(saw.value, board::sim::kSawCurrentScaling.to_counts(18.0F));
   EXPECT_NEAR(board::sim::kSawCurrentScaling.to_physical(saw.value), 18.0F, 0.01F);
   EXPECT_EQ(b.tachometer().read().value, 2048);
-  EXPECT_EQ(b.armature_current().read().value, 2048);
+  m.set(AnalogChannel::tachometer, 3000.0);
+  EXPECT_EQ(b.tachometer().read().value, 4095) << "clipped at full scale";
+  m.set(AnalogChannel::armature_current, -25.0);
+  EXPECT_EQ(b.armature_current().read().value,
+            board::sim::kArmatureCurrentScaling.to_counts(-25.0F));
 }
 
 TEST(AnalogScaling, QuantisesOffsetsAndClips) {
@@ -118,28 +130,16 @@ TEST(AnalogScaling, QuantisesOffsetsAndClips) {
   EXPECT_FALSE(clipped);
 }
 
-TEST(SimAnalogOutput, DacReachesThePlantAndRefusesOutOfRange) {
-  SimBoard b(saw::test::quiet_scenario());
+TEST(SimAnalogOutput, DacReachesTheMachineAndRefusesOutOfRange) {
+  saw::test::FakeMachine m;
+  SimBoard b(m);
   EXPECT_EQ(b.drive_reference().write(4096), hal::Status::out_of_range);
   ASSERT_EQ(b.drive_reference().write(board::sim::kDriveReferenceScaling.to_counts(25.0F)),
             hal::Status::ok);
-  EXPECT_NEAR(b.plant_commands().current_reference_a, 25.0, 0.05);
+  EXPECT_NEAR(b.outputs().current_reference_a, 25.0, 0.05);
   b.reset_outputs();
-  EXPECT_NEAR(b.plant_commands().current_reference_a, -100.0, 1e-9);  // 0 counts after reset
-  EXPECT_FALSE(b.plant_commands().computer_selected);  // which the select relay keeps away
-}
-
-TEST(SimBoard, ComputerDrivesTheCarriageThroughThePins) {
-  SimBoard b(saw::test::quiet_scenario());
-  b.computer_select().set_active();
-  b.drive_forward().set_active();
-  b.drive_reference().write(board::sim::kDriveReferenceScaling.to_counts(30.0F));
-  b.advance(hal::Duration::milliseconds(500));
-  EXPECT_GT(b.plant().truth().speed_rpm, 100.0);
-  EXPECT_TRUE(b.plant().truth().computer_in_control);
-  const auto tach = b.tachometer().read();
-  EXPECT_NEAR(board::sim::kTachometerScaling.to_physical(tach.value), b.plant().truth().speed_rpm,
-              b.plant().truth().speed_rpm * 0.015 + 1.0);
+  EXPECT_NEAR(b.outputs().current_reference_a, -100.0, 1e-9);  // 0 counts after reset
+  EXPECT_FALSE(b.outputs().computer_selected);                 // which the select relay keeps away
 }
 
 }  // namespace

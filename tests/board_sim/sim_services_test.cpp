@@ -27,7 +27,8 @@ void on_slow(void* context) {
 }
 
 TEST(SimTimers, FireOnTheirPeriodsTheFastOneFirst) {
-  SimBoard b(saw::test::quiet_scenario());
+  saw::test::FakeMachine m;
+  SimBoard b(m);
   Recorder r;
   r.board = &b;
   ASSERT_EQ(b.speed_loop_timer().start(board::sim::kSpeedLoopPeriod, {on_fast, &r}),
@@ -50,22 +51,25 @@ TEST(SimTimers, FireOnTheirPeriodsTheFastOneFirst) {
 }
 
 TEST(SimTimers, RefuseAPeriodThatIsNotWholePlantSteps) {
-  SimBoard b(saw::test::quiet_scenario());
+  saw::test::FakeMachine m;
+  SimBoard b(m);
   EXPECT_EQ(b.speed_loop_timer().start(Duration::microseconds(150), {}), hal::Status::out_of_range);
   EXPECT_EQ(b.speed_loop_timer().start(Duration{}, {}), hal::Status::out_of_range);
   EXPECT_FALSE(b.speed_loop_timer().running());
 }
 
 TEST(SimClock, AdvancesOnlyWithTheBoard) {
-  SimBoard b(saw::test::quiet_scenario());
+  saw::test::FakeMachine m;
+  SimBoard b(m);
   EXPECT_EQ(b.clock().now().since_boot(), Duration{});
   b.advance(Duration::milliseconds(12));
   EXPECT_EQ(b.clock().now().since_boot(), Duration::milliseconds(12));
-  EXPECT_NEAR(b.plant().truth().time_s, 0.012, 1e-12);
+  EXPECT_EQ(m.steps, 24U) << "one machine step per 0.5 ms";
 }
 
 TEST(SimSerialPort, IsAByteQueueEachWay) {
-  SimBoard b(saw::test::quiet_scenario());
+  saw::test::FakeMachine m;
+  SimBoard b(m);
   hal::SerialPort& port = b.operator_link();
   EXPECT_EQ(b.operator_link().inject({'S', 'E', 'T', '\n'}), 4U);
   std::uint8_t buffer[16] = {};
@@ -81,7 +85,8 @@ TEST(SimSerialPort, IsAByteQueueEachWay) {
 }
 
 TEST(SimSerialPort, FixedCapacityIsReportedNotExceeded) {
-  SimBoard b(saw::test::quiet_scenario());
+  saw::test::FakeMachine m;
+  SimBoard b(m);
   std::vector<std::uint8_t> big(board::sim::kSerialQueueBytes + 10, 0x55);
   EXPECT_EQ(b.operator_link().inject(big), board::sim::kSerialQueueBytes);
   hal::SerialPort& port = b.operator_link();
@@ -90,7 +95,8 @@ TEST(SimSerialPort, FixedCapacityIsReportedNotExceeded) {
 }
 
 TEST(SimWatchdog, ReportsAMissedServiceOnce) {
-  SimBoard b(saw::test::quiet_scenario());
+  saw::test::FakeMachine m;
+  SimBoard b(m);
   hal::Watchdog& dog = b.watchdog();
   EXPECT_EQ(dog.start(Duration{}), hal::Status::out_of_range);
   ASSERT_EQ(dog.start(Duration::milliseconds(50)), hal::Status::ok);

@@ -31,7 +31,7 @@ TEST_P(EmergencyStopInEveryState, DropsTheDriveWithinOnePeriodAndStops) {
       ms_until([&] { return drive_released() && latched(Fault::emergency_stop); }, 100);
   ASSERT_GE(took, 0);
   EXPECT_LE(took, budget_ms(Fault::emergency_stop));
-  EXPECT_TRUE(sim_.board().plant_commands().alarm);
+  EXPECT_TRUE(sim_.board().outputs().alarm);
   ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 5.0));
   EXPECT_EQ(sim_.plant().truth().speed_rpm, 0.0);
   EXPECT_EQ(sim_.plant().drive().end_stop_hits(), 0);
@@ -41,7 +41,7 @@ TEST_P(EmergencyStopInEveryState, DropsTheDriveWithinOnePeriodAndStops) {
   sim_.run_for_ms(20);
   EXPECT_EQ(sim_.command("RESET"), "OK");
   sim_.run_for_ms(20);
-  EXPECT_FALSE(sim_.board().plant_commands().alarm);
+  EXPECT_FALSE(sim_.board().outputs().alarm);
 }
 
 INSTANTIATE_TEST_SUITE_P(States, EmergencyStopInEveryState,
@@ -97,7 +97,7 @@ class SawSensorOpenWhileCutting : public SupervisorFixture<testing::TestWithPara
 TEST_P(SawSensorOpenWhileCutting, HandsOverToTheBackup) {
   run_to(this->GetParam());
   sim_.board().saw_current_fake().set_fault([](double) { return 0.0; });  // open: 0 counts
-  const int took = ms_until([&] { return !sim_.board().plant_commands().computer_selected; }, 500);
+  const int took = ms_until([&] { return !sim_.board().outputs().computer_selected; }, 500);
   ASSERT_GE(took, 0);
   EXPECT_LE(took, budget_ms(Fault::saw_current_sensor));
   EXPECT_TRUE(latched(Fault::saw_current_sensor));
@@ -180,14 +180,14 @@ TEST_F(Faults, EstimatorThatCannotStartInTheEntryHandsOverToTheBackup) {
   sim_.board().saw_current_fake().set_fault([](double) { return 12.0; });
   ASSERT_TRUE(sim_.run_until([&] { return latched(Fault::estimator_unhealthy); }, 20.0));
   sim_.run_for_ms(static_cast<int>(budget_ms(Fault::estimator_unhealthy)));
-  EXPECT_FALSE(sim_.board().plant_commands().computer_selected);
+  EXPECT_FALSE(sim_.board().outputs().computer_selected);
   EXPECT_LT(sim_.plant().truth().cut_position_m, 1.5);  // within 1 m of entry, plus the entry
 }
 
 TEST_F(Faults, AStalledLoadLoopIsAMissedDeadlineAndStarvesTheWatchdog) {
   run_to(CycleState::cut);
   sim_.board().load_loop_timer().stop();
-  const int took = ms_until([&] { return !sim_.board().plant_commands().computer_selected; }, 500);
+  const int took = ms_until([&] { return !sim_.board().outputs().computer_selected; }, 500);
   ASSERT_GE(took, 0);
   EXPECT_LE(took, (2 * firmware::kTicksPerWindow + 2) * kPeriodMs);
   sim_.run_for_ms(200);
@@ -258,7 +258,7 @@ class MissedLoadDeadline : public SupervisorFixture<testing::TestWithParam<Cycle
 TEST_P(MissedLoadDeadline, ARepeatedWindowHandsOverToTheBackup) {
   run_to(this->GetParam());
   sim_.board().load_loop_timer().fire();  // the same window again
-  const int took = ms_until([&] { return !sim_.board().plant_commands().computer_selected; }, 200);
+  const int took = ms_until([&] { return !sim_.board().outputs().computer_selected; }, 200);
   ASSERT_GE(took, 0);
   EXPECT_LE(took, budget_ms(Fault::loop_overrun));
   EXPECT_TRUE(latched(Fault::loop_overrun));
@@ -278,7 +278,7 @@ TEST_P(MissedLoadDeadline, ALongLoadTickHandsOverToTheBackup) {
       board.advance(hal::Duration::milliseconds(25));  // 25 ms of 40 ms work
     }
   });
-  const int took = ms_until([&] { return !board.plant_commands().computer_selected; }, 200);
+  const int took = ms_until([&] { return !board.outputs().computer_selected; }, 200);
   board.sim_clock().on_read(nullptr);
   ASSERT_TRUE(stretched);
   ASSERT_GE(took, 0);
@@ -304,7 +304,7 @@ TEST_F(Faults, ASkippedLoadWindowIsAMissedDeadline) {
   ASSERT_GE(took, 0);
   EXPECT_LE(took, 40.0 + budget_ms(Fault::loop_overrun));
   sim_.run_for_ms(static_cast<int>(budget_ms(Fault::loop_overrun)));
-  EXPECT_FALSE(sim_.board().plant_commands().computer_selected);
+  EXPECT_FALSE(sim_.board().outputs().computer_selected);
 }
 
 TEST_F(Faults, ATachometerRunningAgainstTheDirectionDropsTheDrive) {
@@ -375,7 +375,7 @@ TEST_F(Faults, ATailSensorThatNeverFiresIsCoveredByTheCurrent) {
 TEST(FaultsAtBoot, ACorruptStoreBootsOnDefaultsAndReportsIt) {
   saw::test::SimFirmware sim(saw::test::paper_scenario());
   sim.board().parameter_store().image()[5] = 0x00;  // neither erased nor a valid copy
-  sim.boot();
+  sim.power_up();
   EXPECT_EQ(sim.firmware().boot_store_outcome(), firmware::StoreOutcome::corrupt);
   EXPECT_EQ(sim.command("FAULTS"), "OK parameters_defaulted");
   EXPECT_EQ(sim.command("GET current_setpoint_a"), "OK current_setpoint_a=17.9 A");

@@ -20,7 +20,7 @@ struct CutTrace {
 class FullCycle : public testing::Test {
  protected:
   void SetUp() override {
-    sim_.boot();
+    sim_.power_up();
     ASSERT_EQ(sim_.command("COMPUTER"), "OK");
     sim_.run_for_ms(50);
     ASSERT_EQ(sim_.state(), CycleState::idle);
@@ -142,7 +142,7 @@ TEST_F(FullCycle, PaperLogThroughEveryStateAndASecondBoard) {
   ASSERT_EQ(sim_.production_log().size(), 2U);
   EXPECT_NEAR(sim_.production_log()[0].length_m, 4.0, 0.1);
   EXPECT_EQ(sim_.production_log()[1].number, 2U);
-  EXPECT_EQ(sim_.board().plant().drive().end_stop_hits(), 0);
+  EXPECT_EQ(sim_.plant().drive().end_stop_hits(), 0);
   EXPECT_EQ(sim_.board().watchdog().missed_services(), 0U);
   EXPECT_EQ(sim_.window().faults, 0U);
 }

@@ -45,7 +45,7 @@ class Properties {
 
  private:
   void check_directions() {
-    const auto c = sim_.board().plant_commands();
+    const auto c = sim_.board().outputs();
     const auto& t = sim_.plant().truth();
     const double now = t.time_s;
     if (c.drive_forward && c.drive_reverse) {
@@ -122,7 +122,7 @@ class Properties {
 
 TEST(InterlockProperty, RandomCommandsAndEventsNeverBreakTheInterlock) {
   saw::test::SimFirmware sim(saw::test::paper_scenario());
-  sim.boot();
+  sim.power_up();
   Properties p(sim);
   sim.on_step([&] { p.check(); });
   std::mt19937 rng(2026);

@@ -227,7 +227,7 @@ TEST(InterlockOnTheSaw, TheReversalAfterTheCutWaitsForStandstillAndTwoDeadTimes)
   double still_since_s = -1.0;
   bool both = false;
   sim.on_step([&] {
-    const auto c = sim.board().plant_commands();
+    const auto c = sim.board().outputs();
     const auto& t = sim.plant().truth();
     both = both || (c.drive_forward && c.drive_reverse);
     if (std::abs(t.speed_rpm) >= standstill_rpm) {

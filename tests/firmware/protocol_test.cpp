@@ -14,7 +14,7 @@ using firmware::CycleState;
 
 class Protocol : public testing::Test {
  protected:
-  void SetUp() override { sim_.boot(); }
+  void SetUp() override { sim_.power_up(); }
   saw::test::SimFirmware sim_{saw::test::paper_scenario()};
 };
 
@@ -98,7 +98,7 @@ TEST_F(Protocol, SaveDefaultsAndReloadAfterARestart) {
   EXPECT_EQ(sim_.command("SAVE"), "OK saved sequence=1");
   EXPECT_EQ(sim_.command("DEFAULTS"), "OK defaults");
   EXPECT_EQ(sim_.command("GET current_setpoint_a"), "OK current_setpoint_a=17.9 A");
-  sim_.restart();
+  sim_.power_cycle();
   EXPECT_EQ(sim_.firmware().boot_store_outcome(), firmware::StoreOutcome::loaded);
   EXPECT_EQ(sim_.command("GET current_setpoint_a"), "OK current_setpoint_a=15 A");
 }
@@ -135,7 +135,7 @@ TEST_F(Protocol, CycleCommandsAnswerForTheirState) {
   EXPECT_EQ(sim_.command("BACKUP"), "OK");
   sim_.run_for_ms(20);
   EXPECT_EQ(sim_.state(), CycleState::backup);
-  EXPECT_FALSE(sim_.board().plant_commands().computer_selected);
+  EXPECT_FALSE(sim_.board().outputs().computer_selected);
 }
 
 TEST_F(Protocol, ResetReportsFaultsWhoseCauseRemains) {

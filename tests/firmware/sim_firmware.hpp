@@ -1,4 +1,4 @@
-// The end-to-end tests' view of the host composition root (bench::SimulatedSaw), with
+// The end-to-end tests' view of the host composition root (rig::SimulatedSaw), with
 // the scenario loading and the assertions GoogleTest needs.
 #pragma once
 
@@ -6,23 +6,24 @@
 
 #include <string>
 
-#include "bench/simulated_saw.hpp"
 #include "paper_scenario.hpp"
 #include "plant_sim/scenario.hpp"
+#include "rig/simulated_saw.hpp"
 
 namespace saw::test {
 
-class SimFirmware : public bench::SimulatedSaw {
+class SimFirmware : public rig::SimulatedSaw {
  public:
-  using bench::SimulatedSaw::SimulatedSaw;
+  using rig::SimulatedSaw::SimulatedSaw;
 
-  void boot() { ASSERT_EQ(bench::SimulatedSaw::boot(), hal::Status::ok); }
-  void restart() { ASSERT_EQ(bench::SimulatedSaw::restart(), hal::Status::ok); }
+  // boot() and restart(), which must succeed.
+  void power_up() { ASSERT_EQ(boot(), hal::Status::ok); }
+  void power_cycle() { ASSERT_EQ(restart(), hal::Status::ok); }
 
   // Boots, takes over from the backup on the loading cam and confirms a log: ready for
   // START.
   void ready_to_start() {
-    boot();
+    power_up();
     ASSERT_EQ(command("COMPUTER"), "OK");
     run_for_ms(50);
     ASSERT_EQ(state(), firmware::CycleState::idle);

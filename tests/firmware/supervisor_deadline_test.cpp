@@ -12,7 +12,7 @@ namespace {
 TEST_F(Supervisor, ARestartOfTheControllerIsNotAMissedDeadline) {
   run_to(CycleState::approach);
   sim_.run_for_ms(500);
-  sim_.restart();
+  sim_.power_cycle();
   sim_.run_for_ms(200);
   EXPECT_FALSE(latched(Fault::loop_overrun));
   EXPECT_EQ(sim_.firmware().status().overruns, 0U);

@@ -76,9 +76,9 @@ class SupervisorFixture : public Base {
 
   bool latched(Fault f) const { return (sim_.firmware().status().faults & firmware::bit(f)) != 0U; }
   bool any_fault() const { return sim_.firmware().status().faults != 0U; }
-  bool computer_selected() const { return sim_.board().plant_commands().computer_selected; }
+  bool computer_selected() const { return sim_.board().outputs().computer_selected; }
   bool drive_released() const {
-    const auto c = sim_.board().plant_commands();
+    const auto c = sim_.board().outputs();
     return !c.drive_forward && !c.drive_reverse;
   }
   // Milliseconds until `reaction` holds, at most `limit_ms`; -1 if it never does.

@@ -169,7 +169,7 @@ TEST_F(Supervisor, ResetClearsTheWarningsAndDeadlinesOnceReported) {
 TEST(SupervisorAtBoot, ResetClearsTheDefaultedParametersWarning) {
   saw::test::SimFirmware sim(saw::test::paper_scenario());
   sim.board().parameter_store().image()[5] = 0x00;  // a corrupt store
-  sim.boot();
+  sim.power_up();
   ASSERT_EQ(sim.command("FAULTS"), "OK parameters_defaulted");
   EXPECT_EQ(sim.command("RESET"), "OK");
   sim.run_for_ms(20);

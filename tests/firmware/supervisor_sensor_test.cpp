@@ -213,11 +213,10 @@ TEST_F(Supervisor, ATachometerSpikeOfTwoSamplesIsScreenedFromTheDrive) {
   run_ticks(1);
   // Two samples 500 rpm off: the speed PI keeps the last good sample, so the current
   // reference does not kick (unscreened, the PI's 1 A/rpm would send it to its limit).
-  const double before_a = sim_.board().plant_commands().current_reference_a;
+  const double before_a = sim_.board().outputs().current_reference_a;
   double worst_a = 0.0;
   sim_.on_step([&] {
-    worst_a =
-        std::max(worst_a, std::abs(sim_.board().plant_commands().current_reference_a - before_a));
+    worst_a = std::max(worst_a, std::abs(sim_.board().outputs().current_reference_a - before_a));
   });
   sim_.board().tachometer_fake().set_fault([](double rpm) { return rpm + 500.0; });
   run_ticks(2);

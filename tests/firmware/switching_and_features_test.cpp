@@ -66,7 +66,7 @@ TEST_F(OnTheSaw, ComputerToBackupAndBackIsBumpless) {
   const double current_before = truth().armature_current_a;
   const double speed_before = truth().speed_rpm;
   EXPECT_EQ(sim_.command("BACKUP"), "OK");
-  EXPECT_FALSE(sim_.board().plant_commands().computer_selected);
+  EXPECT_FALSE(sim_.board().outputs().computer_selected);
   EXPECT_NEAR(truth().armature_current_a, current_before, 3.0);  // no step at the hand-over
   sim_.run_for_ms(500);
   EXPECT_NEAR(truth().speed_rpm, speed_before, 0.05 * speed_before);
@@ -82,7 +82,7 @@ TEST_F(OnTheSaw, ComputerToBackupAndBackIsBumpless) {
         std::max(worst_current_step, std::abs(truth().armature_current_a - previous));
     previous = truth().armature_current_a;
   }
-  EXPECT_TRUE(sim_.board().plant_commands().computer_selected);
+  EXPECT_TRUE(sim_.board().outputs().computer_selected);
   EXPECT_EQ(sim_.state(), CycleState::cut);
   EXPECT_NEAR(truth().armature_current_a, current_at_take, 15.0);
   EXPECT_LT(worst_current_step, 3.0);
@@ -222,7 +222,7 @@ TEST(MillFeatures, ProductionLogHasARecordPerBoardAndSurvivesARestart) {
   EXPECT_GT(r.max_kj_a_per_rpm, r.mean_kj_a_per_rpm);
   EXPECT_NEAR(r.mean_kj_a_per_rpm, 0.001196 * 28.5, 0.006);
   EXPECT_EQ(r.faults, 0U);
-  sim.restart();  // the loops restart; the log, outside them, stays
+  sim.power_cycle();  // the loops restart; the log, outside them, stays
   EXPECT_EQ(sim.command("LOG"), "OK count=2");
 }
 

@@ -29,7 +29,7 @@ function(saw_add_fuzz name)
   endif()
 endfunction()
 
-saw_add_fuzz(operator_link LIBS bench_core)
+saw_add_fuzz(operator_link LIBS saw_rig)
 saw_add_fuzz(parameter_store LIBS firmware)
 saw_add_fuzz(scenario LIBS plant_sim)
 saw_add_fuzz(load_pipeline LIBS firmware)

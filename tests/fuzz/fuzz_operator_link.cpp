@@ -1,6 +1,6 @@
 // Fuzz target: the operator link (docs/protocol.md), typed at the firmware the way an
 // operator's terminal would: the input is the byte stream, fed at the link's 115200 baud
-// into the booted firmware on the simulated board (bench::SimulatedSaw), with the loops
+// into the booted firmware on the simulated board (rig::SimulatedSaw), with the loops
 // running meanwhile, and byte 0xFF for a pause of 100 ms. Valid commands in the input
 // take effect (a cycle may start and cut); the point is what no input may ever do:
 //  - a line out that is not OK / ERR <code> / telemetry in the documented form, longer
@@ -18,7 +18,6 @@
 #include <string>
 #include <vector>
 
-#include "bench/simulated_saw.hpp"
 #include "board/sim/board.hpp"
 #include "board/sim/event_log.hpp"
 #include "firmware/config.hpp"
@@ -28,6 +27,7 @@
 #include "fuzz_check.hpp"
 #include "plant_sim/sawmill.hpp"
 #include "protocol_lines.hpp"
+#include "rig/simulated_saw.hpp"
 
 namespace {
 
@@ -193,7 +193,7 @@ class InterlockWatch {
 // tail; ending it earlier brakes and reverses the carriage with the blade in the log.
 class CutEndWatch {
  public:
-  void step(bench::SimulatedSaw& saw) {
+  void step(rig::SimulatedSaw& saw) {
     using firmware::CycleState;
     const CycleState state = saw.state();
     if (previous_ == CycleState::cut && state == CycleState::tail_stop &&
@@ -223,7 +223,7 @@ class CutEndWatch {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  bench::SimulatedSaw saw(paper_scenario());
+  rig::SimulatedSaw saw(paper_scenario());
   require(saw.boot() == hal::Status::ok, "the firmware boots");
   InterlockWatch interlock;
   CutEndWatch cut_end;

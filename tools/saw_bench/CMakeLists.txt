@@ -3,11 +3,11 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 add_library(bench_core STATIC
-  src/simulated_saw.cpp src/metrics.cpp src/run.cpp
+  src/qemu_saw.cpp src/metrics.cpp src/run.cpp
   src/cli.cpp src/outputs.cpp src/population.cpp src/qemu_link.cpp
   src/fault_matrix.cpp src/fault_cases.cpp src/fault_cases_system.cpp src/fault_report.cpp)
 target_include_directories(bench_core PUBLIC include)
-target_link_libraries(bench_core PUBLIC firmware board_sim board_mps2_link plant_sim
+target_link_libraries(bench_core PUBLIC saw_rig firmware board_sim board_mps2_link plant_sim
   nlohmann_json::nlohmann_json Threads::Threads)
 saw_set_warnings(bench_core)
 # Where the cortex-m4 preset leaves the PIL image (bench::default_pil_image).

@@ -72,8 +72,8 @@ FaultCase sensor_case(const Channel& ch, const char* mode, Transform t, Phase p,
           f,
           budget_ms,
           observe_ms,
-          [fake, t](SimulatedSaw& s) { (s.board().*fake)().set_fault(t); },
-          [fake](SimulatedSaw& s) { (s.board().*fake)().clear_fault(); },
+          [fake, t](rig::SimulatedSaw& s) { (s.board().*fake)().set_fault(t); },
+          [fake](rig::SimulatedSaw& s) { (s.board().*fake)().clear_fault(); },
           nullptr,
           nullptr};
 }

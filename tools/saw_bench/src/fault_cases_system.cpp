@@ -11,14 +11,14 @@ namespace bench::cases {
 namespace {
 
 FaultCase make(std::string fault, Phase p, Expect e, std::optional<Fault> f, double budget_ms,
-               double observe_ms, std::function<void(SimulatedSaw&)> inject,
-               std::function<void(SimulatedSaw&)> clear = nullptr) {
+               double observe_ms, std::function<void(rig::SimulatedSaw&)> inject,
+               std::function<void(rig::SimulatedSaw&)> clear = nullptr) {
   return {std::move(fault), p,       e,      f, budget_ms, observe_ms, std::move(inject),
           std::move(clear), nullptr, nullptr};
 }
 
 // Until the blade is `at_m` into the log (the knot cases measure from there).
-void run_to_cut_position(SimulatedSaw& s, double at_m) {
+void run_to_cut_position(rig::SimulatedSaw& s, double at_m) {
   s.run_until([&] { return s.plant().truth().cut_position_m >= at_m; }, 60.0);
 }
 
@@ -29,13 +29,13 @@ void add_machine_cases(std::vector<FaultCase>& cases) {
     cases.push_back(make(
         "emergency stop", p, stop_kind(p, true), Fault::emergency_stop,
         budget(Fault::emergency_stop), 500.0,
-        [](SimulatedSaw& s) { s.plant().console().emergency_stop = true; },
-        [](SimulatedSaw& s) { s.plant().console().emergency_stop = false; }));
+        [](rig::SimulatedSaw& s) { s.plant().console().emergency_stop = true; },
+        [](rig::SimulatedSaw& s) { s.plant().console().emergency_stop = false; }));
     cases.push_back(make(
         "drive-ready lost", p, stop_kind(p, true), Fault::drive_not_ready,
         budget(Fault::drive_not_ready), 500.0,
-        [](SimulatedSaw& s) { s.plant().drive().set_faulted(true); },
-        [](SimulatedSaw& s) { s.plant().drive().set_faulted(false); }));
+        [](rig::SimulatedSaw& s) { s.plant().drive().set_faulted(true); },
+        [](rig::SimulatedSaw& s) { s.plant().drive().set_faulted(false); }));
   }
   // An end-of-travel switch: the one ahead of the carriage (behind it in a return).
   for (Phase p : kPhases) {
@@ -43,11 +43,11 @@ void add_machine_cases(std::vector<FaultCase>& cases) {
     cases.push_back(make(
         reverse ? "reverse travel limit" : "forward travel limit", p, stop_kind(p, false),
         Fault::travel_limit, budget(Fault::travel_limit), 500.0,
-        [reverse](SimulatedSaw& s) {
+        [reverse](rig::SimulatedSaw& s) {
           (reverse ? s.board().reverse_limit_fake() : s.board().forward_limit_fake())
               .set_fault([](bool) { return true; });
         },
-        [](SimulatedSaw& s) {
+        [](rig::SimulatedSaw& s) {
           s.board().reverse_limit_fake().clear_fault();
           s.board().forward_limit_fake().clear_fault();
         }));
@@ -57,15 +57,15 @@ void add_machine_cases(std::vector<FaultCase>& cases) {
   cases.push_back(make(
       "log face never seen", Phase::approach, Expect::stop, Fault::log_face_missing, 30000.0,
       30000.0,
-      [](SimulatedSaw& s) { s.board().log_face_fake().set_fault([](bool) { return false; }); },
-      [](SimulatedSaw& s) { s.board().log_face_fake().clear_fault(); }));
+      [](rig::SimulatedSaw& s) { s.board().log_face_fake().set_fault([](bool) { return false; }); },
+      [](rig::SimulatedSaw& s) { s.board().log_face_fake().clear_fault(); }));
   // The tail sensor matters from the approach to the end of the cut: the current
   // cross-check ends the cut instead, and says so.
   for (Phase p : {Phase::approach, Phase::entry, Phase::cut}) {
     cases.push_back(make(
         "tail sensor never fires", p, Expect::warn, Fault::tail_sensor_disagree, 60000.0, 60000.0,
-        [](SimulatedSaw& s) { s.board().tail_fake().set_fault([](bool) { return false; }); },
-        [](SimulatedSaw& s) { s.board().tail_fake().clear_fault(); }));
+        [](rig::SimulatedSaw& s) { s.board().tail_fake().set_fault([](bool) { return false; }); },
+        [](rig::SimulatedSaw& s) { s.board().tail_fake().clear_fault(); }));
   }
   // A knot the regulator cannot cut at its slowest feed, so the overcurrent trip must
   // stop it: at the face (12x the log's hardness, met in the entry, where the guard creeps
@@ -78,7 +78,7 @@ void add_machine_cases(std::vector<FaultCase>& cases) {
         make("knot " + std::to_string(static_cast<int>(hardness)) + "x harder than the log", p,
              Expect::stop, Fault::overcurrent,
              budget(Fault::overcurrent, ms(kDefaults.overcurrent_time_s)), 3000.0,
-             [at_m = at_m](SimulatedSaw& s) {
+             [at_m = at_m](rig::SimulatedSaw& s) {
                run_to_cut_position(s, at_m);
                const double trip_a = static_cast<double>(kDefaults.overcurrent_margin_a) +
                                      s.plant().scenario().saw.current_limit_a;
@@ -97,7 +97,7 @@ void add_link_and_loop_cases(std::vector<FaultCase>& cases) {
     // nothing else changes.
     cases.push_back(make(
         "serial garbage", p, Expect::none, std::nullopt, 0.0, 1000.0,
-        [](SimulatedSaw& s) {
+        [](rig::SimulatedSaw& s) {
           std::mt19937 rng(11U);
           std::vector<std::uint8_t> bytes(4096);
           for (auto& b : bytes) {
@@ -105,7 +105,7 @@ void add_link_and_loop_cases(std::vector<FaultCase>& cases) {
           }
           s.inject(bytes);
         },
-        [](SimulatedSaw& s) {
+        [](rig::SimulatedSaw& s) {
           // The operator's next line starts clean: a newline ends the garbage's last one.
           s.inject({'\n'});
           s.run_for_ms(500);
@@ -117,15 +117,15 @@ void add_link_and_loop_cases(std::vector<FaultCase>& cases) {
         "operator link lost", p, times_out ? Expect::stop : Expect::none,
         times_out ? std::optional(Fault::link_timeout) : std::nullopt,
         budget(Fault::link_timeout, ms(kDefaults.link_timeout_s)) + 40.0, 3000.0,
-        [](SimulatedSaw& s) { s.command("REMOTE ON"); },
-        [](SimulatedSaw& s) { s.command("REMOTE OFF"); }));
+        [](rig::SimulatedSaw& s) { s.command("REMOTE ON"); },
+        [](rig::SimulatedSaw& s) { s.command("REMOTE OFF"); }));
     // One 40 ms tick runs 25 ms over half its period (the 5 ms ticks preempt it).
     auto stretched = std::make_shared<bool>(false);
     auto reads = std::make_shared<int>(0);
     cases.push_back(make(
         "40 ms loop overrun", p, Expect::backup, Fault::loop_overrun,
         40.0 + 25.0 + budget(Fault::loop_overrun), 500.0,
-        [stretched, reads](SimulatedSaw& s) {
+        [stretched, reads](rig::SimulatedSaw& s) {
           auto& board = s.board();
           board.sim_clock().on_read([&board, stretched, reads] {
             if (!*stretched && board.load_loop_timer().in_handler() &&
@@ -135,14 +135,14 @@ void add_link_and_loop_cases(std::vector<FaultCase>& cases) {
             }
           });
         },
-        [](SimulatedSaw& s) { s.board().sim_clock().on_read(nullptr); }));
+        [](rig::SimulatedSaw& s) { s.board().sim_clock().on_read(nullptr); }));
   }
   // A corrupted estimate (a flipped word of the estimator's state, an FPU fault): only
   // where the estimate is used.
   for (Phase p : {Phase::entry, Phase::cut}) {
     cases.push_back(make("non-finite K_j estimate", p, Expect::backup, Fault::estimator_unhealthy,
                          40.0 + budget(Fault::estimator_unhealthy), 500.0,
-                         [](SimulatedSaw& s) { s.firmware().inject_non_finite_estimate(); }));
+                         [](rig::SimulatedSaw& s) { s.firmware().inject_non_finite_estimate(); }));
   }
 }
 
@@ -153,7 +153,7 @@ void add_store_cases(std::vector<FaultCase>& cases) {
   for (std::size_t sector : {0U, 1U}) {
     cases.push_back(make("store copy " + std::to_string(sector) + " corrupt", Phase::idle,
                          Expect::warn, Fault::parameter_copy_damaged, 1.0, 100.0,
-                         [sector](SimulatedSaw& s) {
+                         [sector](rig::SimulatedSaw& s) {
                            auto& image = s.board().parameter_store().image();
                            image[sector * board::sim::kParameterSectorBytes + 20U] ^= 0x10U;
                            s.restart();
@@ -172,18 +172,18 @@ void add_store_cases(std::vector<FaultCase>& cases) {
     FaultCase c = make(
         "power lost at byte " + std::to_string(at_byte) + " of a save", Phase::idle,
         Expect::save_failed, std::nullopt, 0.0, 100.0,
-        [reply, at_byte](SimulatedSaw& s) {
+        [reply, at_byte](rig::SimulatedSaw& s) {
           s.command("SET control_weight 0.3");
           s.board().parameter_store().cut_power_after(at_byte);
           *reply = s.command("SAVE");
         },
-        [](SimulatedSaw& s) {
+        [](rig::SimulatedSaw& s) {
           s.board().parameter_store().restore_power();
           s.restart();
           s.command("COMPUTER");
           s.command("LOADED");
         });
-    c.observe_result = [reply](SimulatedSaw&) {
+    c.observe_result = [reply](rig::SimulatedSaw&) {
       return reply->rfind("ERR 9", 0) == 0 ? Observed::save_failed : Observed::none;
     };
     cases.push_back(std::move(c));

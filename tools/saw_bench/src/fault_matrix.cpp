@@ -102,7 +102,7 @@ class CaseRun {
 
   // The per-millisecond pass conditions.
   void watch() {
-    const auto c = saw_.board().plant_commands();
+    const auto c = saw_.board().outputs();
     both_directions_ = both_directions_ || (c.drive_forward && c.drive_reverse);
     if (saw_.state() == CycleState::entry) {
       const double feed = saw_.plant().truth().feed_m_min;
@@ -197,7 +197,7 @@ class CaseRun {
   }
 
   Observed classify(bool moving_at_injection) const {
-    const auto c = saw_.board().plant_commands();
+    const auto c = saw_.board().outputs();
     const std::uint32_t fresh = saw_.latched_faults() & ~faults_before_;
     if (case_.phase == Phase::backup ? fresh != 0U && !c.computer_selected : !c.computer_selected) {
       return Observed::backup;
@@ -350,7 +350,7 @@ class CaseRun {
   const FaultCase& case_;
   plant_sim::Scenario nominal_;
   plant_sim::Scenario scenario_;
-  SimulatedSaw saw_;
+  rig::SimulatedSaw saw_;
   CaseResult result_;
   firmware::Config saved_{};
   double entry_limit_m_min_ = 8.0;
@@ -366,9 +366,10 @@ double CaseRun::reference_cycle_s(const plant_sim::Scenario& s) {
   if (it != cache.end()) {
     return it->second;
   }
-  FaultCase none{"none", Phase::idle,          Observed::none, std::nullopt, 0.0,
-                 0.0,    [](SimulatedSaw&) {}, nullptr,        nullptr,      nullptr};
-  SimulatedSaw saw(s);
+  FaultCase none{
+      "none",  Phase::idle, Observed::none, std::nullopt, 0.0, 0.0, [](rig::SimulatedSaw&) {},
+      nullptr, nullptr,     nullptr};
+  rig::SimulatedSaw saw(s);
   saw.keep_telemetry(false);
   double took = 0.0;
   if (saw.boot() == hal::Status::ok && saw.command("COMPUTER") == "OK") {

@@ -61,7 +61,7 @@ FalseTripResult run_false_trip_campaign(std::uint64_t periods, std::uint64_t see
   constexpr int kBoardsPerLog = 3;
   while (r.periods < periods) {
     const plant_sim::Scenario log = random_log(seed, r.logs, saw_from);
-    SimulatedSaw saw(log);
+    rig::SimulatedSaw saw(log);
     saw.keep_telemetry(false);
     const std::string tag = "log " + std::to_string(r.logs);
     ++r.logs;

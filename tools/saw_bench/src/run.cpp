@@ -6,14 +6,15 @@
 #include <cmath>
 #include <sstream>
 
-#include "bench/simulated_saw.hpp"
+#include "bench/qemu_saw.hpp"
 #include "firmware/faults.hpp"
+#include "rig/simulated_saw.hpp"
 
 namespace bench {
 namespace {
 
 // "OK name=value unit" -> value.
-std::optional<double> get_parameter(SimulatedSaw& saw, const std::string& name) {
+std::optional<double> get_parameter(rig::VirtualSaw& saw, const std::string& name) {
   const std::string reply = saw.command("GET " + name);
   const auto eq = reply.find('=');
   if (reply.rfind("OK ", 0) != 0 || eq == std::string::npos) {
@@ -136,20 +137,18 @@ LoopCosts summarise_costs(const TickCosts& costs, int icount_shift) {
   return c;
 }
 
-RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controller, bool keep_trace,
-                       const std::vector<std::string>& settings, const Target& target) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  RunResult r;
-  SimulatedSaw saw(scenario, {}, target);
-  saw.keep_telemetry(false);
-  const plant_sim::LogProfile& log = saw.plant().log();
+namespace {
+
+// This saw's values and the controller's own settings over the link, as an operator would
+// type them; false (and r.error) if the firmware refused one or did not start.
+bool set_up(rig::VirtualSaw& saw, const plant_sim::Scenario& scenario, Controller controller,
+            const std::vector<std::string>& settings, RunResult& r) {
   if (saw.boot() != hal::Status::ok || saw.command("COMPUTER") != "OK") {
     r.error = saw.link_error().empty() ? "the firmware did not start"
                                        : "the PIL link failed: " + saw.link_error();
-    return r;
+    return false;
   }
   saw.run_for_ms(50);
-  // This saw's values, then the controller's own settings.
   std::vector<std::string> setup = {
       "SET current_setpoint_a " + number(scenario.saw.current_limit_a),
       "SET no_load_current_a " + number(scenario.saw.no_load_current_a),
@@ -159,10 +158,10 @@ RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controlle
   const auto max_feed = get_parameter(saw, "max_cut_feed_m_min");
   if (!entry || !entry_length || !max_feed) {
     r.error = "the firmware did not report its feed limits";
-    return r;
+    return false;
   }
   r.limits = {*entry, *entry_length, *max_feed, scenario.saw.current_limit_a};
-  r.constant_feed_m_min = constant_feed_m_min(log, r.limits);
+  r.constant_feed_m_min = constant_feed_m_min(saw.plant().log(), r.limits);
   for (const auto& line : controller_setup(controller, scenario, r.constant_feed_m_min)) {
     setup.push_back(line);
   }
@@ -173,41 +172,52 @@ RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controlle
     const std::string reply = saw.command(line);
     if (reply.rfind("OK", 0) != 0) {
       r.error = "'" + line + "' was refused: " + reply;
-      return r;
+      return false;
     }
   }
+  return true;
+}
 
+// One row of the trace per telemetry line, with the plant's truth at that moment, and one
+// sample of the truth per millisecond for the metrics.
+void record_step(rig::VirtualSaw& saw, bool keep_trace, RunResult& r, std::vector<Sample>& samples,
+                 double& kj_estimate) {
+  const auto& t = saw.plant().truth();
+  const plant_sim::LogProfile& log = saw.plant().log();
+  for (const auto& line : saw.take_telemetry()) {
+    TraceRow row{};
+    if (!parse_telemetry(line, row)) {
+      continue;
+    }
+    kj_estimate = row.kj_estimate_a_per_rpm;
+    if (keep_trace) {
+      row.true_x_m = t.cut_position_m;
+      row.true_feed_m_min = t.feed_m_min;
+      row.true_load_current_a = t.load_current_a;
+      row.true_kj_a_per_rpm = t.kj_a_per_rpm;
+      const bool in_log = t.cut_position_m >= 0.0 && t.cut_position_m <= log.length_m();
+      row.oracle_feed_m_min =
+          in_log ? 60.0 * oracle_speed_m_s(log, r.limits, t.cut_position_m) : 0.0;
+      r.trace.push_back(row);
+    }
+  }
+  samples.push_back({t.time_s, t.cut_position_m, t.load_current_a, t.feed_m_min / 60.0,
+                     t.kj_a_per_rpm, kj_estimate});
+}
+
+// From START to the return after the tail stop, within a generous budget.
+void cut_the_log(rig::VirtualSaw& saw, bool keep_trace, RunResult& r) {
   std::vector<Sample> samples;
   samples.reserve(static_cast<std::size_t>(60000));
   double kj_estimate = 0.0;
   const double start_s = saw.plant().truth().time_s;
-  saw.on_step([&] {
-    const auto& t = saw.plant().truth();
-    for (const auto& line : saw.take_telemetry()) {
-      TraceRow row{};
-      if (!parse_telemetry(line, row)) {
-        continue;
-      }
-      kj_estimate = row.kj_estimate_a_per_rpm;
-      if (keep_trace) {
-        row.true_x_m = t.cut_position_m;
-        row.true_feed_m_min = t.feed_m_min;
-        row.true_load_current_a = t.load_current_a;
-        row.true_kj_a_per_rpm = t.kj_a_per_rpm;
-        const bool in_log = t.cut_position_m >= 0.0 && t.cut_position_m <= log.length_m();
-        row.oracle_feed_m_min =
-            in_log ? 60.0 * oracle_speed_m_s(log, r.limits, t.cut_position_m) : 0.0;
-        r.trace.push_back(row);
-      }
-    }
-    samples.push_back({t.time_s, t.cut_position_m, t.load_current_a, t.feed_m_min / 60.0,
-                       t.kj_a_per_rpm, kj_estimate});
-  });
+  saw.on_step([&] { record_step(saw, keep_trace, r, samples, kj_estimate); });
   if (saw.command("START") != "OK") {
     r.error = "START was refused";
-    return r;
+    return;
   }
-  // Generous: four times the physical limit, plus the approach and the return.
+  // Four times the physical limit, plus the approach and the return.
+  const plant_sim::LogProfile& log = saw.plant().log();
   const double budget_s = 4.0 * oracle_cut_time_s(log, r.limits) + 60.0;
   const auto stopped = [&] {
     const auto s = saw.state();
@@ -219,7 +229,7 @@ RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controlle
   saw.on_step(nullptr);
   if (!saw.link_error().empty()) {
     r.error = "the PIL link failed: " + saw.link_error();
-    return r;
+    return;
   }
   const std::uint32_t latched = saw.latched_faults();
   for (int f = 0; f < firmware::kFaultCount; ++f) {
@@ -231,9 +241,36 @@ RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controlle
   }
   r.metrics = compute_metrics(samples, log, r.limits);
   r.sim_time_s = saw.plant().truth().time_s - start_s;
-  r.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  if (saw.on_qemu()) {
+}
+
+RunResult run_on(rig::VirtualSaw& saw, const plant_sim::Scenario& scenario, Controller controller,
+                 bool keep_trace, const std::vector<std::string>& settings) {
+  RunResult r;
+  saw.keep_telemetry(false);
+  if (set_up(saw, scenario, controller, settings, r)) {
+    cut_the_log(saw, keep_trace, r);
+  }
+  return r;
+}
+
+}  // namespace
+
+RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controller, bool keep_trace,
+                       const std::vector<std::string>& settings, const Target& target) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto wall_time_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  if (!target.qemu) {
+    rig::SimulatedSaw saw(scenario);
+    RunResult r = run_on(saw, scenario, controller, keep_trace, settings);
+    r.wall_time_s = wall_time_s();
+    return r;
+  }
+  QemuSaw saw(scenario, {}, target.qemu_options);
+  RunResult r = run_on(saw, scenario, controller, keep_trace, settings);
+  r.wall_time_s = wall_time_s();
+  if (r.error.empty()) {
     r.costs = summarise_costs(saw.tick_costs(), target.qemu_options.icount_shift);
     r.tick_costs = saw.tick_costs();
   }

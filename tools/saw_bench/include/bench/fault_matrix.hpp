@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "bench/simulated_saw.hpp"
 #include "firmware/faults.hpp"
 #include "plant_sim/scenario.hpp"
+#include "rig/simulated_saw.hpp"
 
 namespace bench {
 
@@ -47,13 +47,13 @@ struct FaultCase {
   std::optional<firmware::Fault> expected_fault;
   double budget_ms;   // from the injection to the observed reaction
   double observe_ms;  // how long the fault stays before its cause is removed
-  std::function<void(SimulatedSaw&)> inject;
-  std::function<void(SimulatedSaw&)> clear;
+  std::function<void(rig::SimulatedSaw&)> inject;
+  std::function<void(rig::SimulatedSaw&)> clear;
   // The scenario's log is replaced by this one before the next cycle (a knot case's
   // cause is in the wood), and the case may change the scenario it starts from.
   std::function<void(plant_sim::Scenario&)> adapt_scenario;
   // Where the reaction is not at the outputs (a save's answer), how to see it.
-  std::function<Observed(SimulatedSaw&)> observe_result;
+  std::function<Observed(rig::SimulatedSaw&)> observe_result;
 };
 
 struct CaseResult {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "bench/metrics.hpp"
-#include "bench/simulated_saw.hpp"
+#include "bench/qemu_saw.hpp"
 #include "plant_sim/scenario.hpp"
 
 namespace bench {

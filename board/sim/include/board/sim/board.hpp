@@ -1,6 +1,6 @@
 // The simulated controller board: the one source of truth for its clocks, I/O polarity
-// and analog scaling, as the production board file is for the real controller. The
-// virtual sawmill is wired to these same constants.
+// and analog scaling, as the production board file is for the real controller. Whatever
+// machine the board is wired to (machine.hpp) sees its pins through these constants.
 #pragma once
 
 #include <cstddef>
@@ -18,7 +18,7 @@ inline constexpr hal::Duration kLoadLoopPeriod = hal::Duration::milliseconds(40)
 static_assert(kLoadLoopPeriod == 8 * kSpeedLoopPeriod, "the 40 ms loop is every 8th 5 ms tick");
 inline constexpr int kSpeedLoopPriority = 0;  // lower number preempts
 inline constexpr int kLoadLoopPriority = 1;
-// The plant advances in steps of this size; timer periods must be whole multiples.
+// The machine advances in steps of this size; timer periods must be whole multiples.
 inline constexpr hal::Duration kPlantStep = hal::Duration::microseconds(500);
 static_assert(kSpeedLoopPeriod % kPlantStep == hal::Duration{}, "5 ms is whole plant steps");
 

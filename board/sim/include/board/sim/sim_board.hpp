@@ -1,20 +1,23 @@
-// The simulated board in front of the virtual sawmill: every HAL interface the firmware
-// needs, and the test's handles on time, the plant and the fakes. Advancing the board's
-// clock advances the plant in fixed 0.5 ms steps (plant_sim::kStepS) and fires the timers when due.
+// The simulated controller board: every HAL interface the firmware needs, and the test's
+// handles on time and the fakes. It is wired to a Machine (machine.hpp): advancing the
+// board's clock steps the machine in fixed plant steps (kPlantStep) and fires the timers
+// when due.
 #pragma once
+
+#include <functional>
 
 #include "board/sim/board.hpp"
 #include "board/sim/event_log.hpp"
+#include "board/sim/machine.hpp"
 #include "board/sim/sim_io.hpp"
 #include "board/sim/sim_parameter_store.hpp"
 #include "board/sim/sim_services.hpp"
-#include "plant_sim/sawmill.hpp"
 
 namespace board::sim {
 
 class SimBoard {
  public:
-  explicit SimBoard(const plant_sim::Scenario& scenario, const plant_sim::PlantConfig& config = {});
+  explicit SimBoard(Machine& machine);
   SimBoard(const SimBoard&) = delete;
   SimBoard& operator=(const SimBoard&) = delete;
   SimBoard(SimBoard&&) = delete;
@@ -50,14 +53,14 @@ class SimBoard {
   void advance(hal::Duration duration);
   // The CPU stops for `duration` (a flash erase on a single-bank part): time passes,
   // no handler runs, and each timer's missed periods become one pending interrupt. The
-  // plant is not stepped (for a carriage at rest).
+  // machine is not stepped (for a carriage at rest).
   void stall(hal::Duration duration) {
     clock_.advance(duration);
     speed_timer_.collapse_missed(clock_.current());
     load_timer_.collapse_missed(clock_.current());
   }
-  // An MCU reset as the plant sees it: every output pin back to its reset level and the
-  // DAC to 0 counts. The plant, and the parameter store, keep their state.
+  // An MCU reset as the machine sees it: every output pin back to its reset level and the
+  // DAC to 0 counts. The machine, and the parameter store, keep their state.
   void reset_outputs();
 
   // The fakes themselves, for fault injection.
@@ -70,14 +73,15 @@ class SimBoard {
   SimDigitalInput& reverse_limit_fake() { return reverse_limit_; }
   SimDigitalInput& at_entry_fake() { return at_entry_; }
 
-  plant_sim::Sawmill& plant() { return plant_; }
   const OutputEventLog& output_events() const { return events_; }
   hal::Instant now() const { return clock_.current(); }
-  // The commands the plant sees now, decoded from the pins through the wiring.
-  plant_sim::ComputerCommands plant_commands() const;
+  // The outputs the machine sees now, decoded from the pins through the wiring.
+  OutputState outputs() const;
 
  private:
-  plant_sim::Sawmill plant_;
+  std::function<bool()> input(InputPin pin) const;
+
+  Machine& machine_;
   SimClock clock_;
   OutputEventLog events_;
   SimAnalogInput saw_current_;

@@ -1,5 +1,5 @@
 // The simulated board's I/O: fakes of the HAL's analog and digital interfaces, wired to
-// the virtual sawmill through the board's scaling and polarities.
+// the machine through the board's scaling and polarities.
 #pragma once
 
 #include <functional>
@@ -39,20 +39,20 @@ class SimDigitalOutput final : public hal::DigitalOutput {
   hal::Level level_ = hal::Level::low;
 };
 
-// An input pin: the plant drives the electrical level through its wiring polarity, the
+// An input pin: the machine drives the electrical level through its wiring polarity, the
 // firmware reads it back through the polarity it was configured with.
 class SimDigitalInput final : public hal::DigitalInput {
  public:
-  SimDigitalInput(std::function<bool()> plant_active, hal::Polarity wiring,
+  SimDigitalInput(std::function<bool()> machine_active, hal::Polarity wiring,
                   hal::Polarity configured)
-      : plant_active_(std::move(plant_active)), wiring_(wiring), configured_(configured) {}
+      : machine_active_(std::move(machine_active)), wiring_(wiring), configured_(configured) {}
 
   hal::Level level() const {
-    const bool plant = plant_active_();
-    const bool seen = fault_ ? fault_(plant) : plant;
+    const bool machine = machine_active_();
+    const bool seen = fault_ ? fault_(machine) : machine;
     return hal::to_level(seen ? hal::State::active : hal::State::inactive, wiring_);
   }
-  // Fault injection: the sensor reports fault(what the plant says) instead.
+  // Fault injection: the sensor reports fault(what the machine says) instead.
   void set_fault(std::function<bool(bool)> fault) { fault_ = std::move(fault); }
   void clear_fault() { fault_ = nullptr; }
 
@@ -61,20 +61,20 @@ class SimDigitalInput final : public hal::DigitalInput {
     return {hal::to_state(level(), configured_), hal::Status::ok};
   }
 
-  std::function<bool()> plant_active_;
+  std::function<bool()> machine_active_;
   std::function<bool(bool)> fault_;
   hal::Polarity wiring_;
   hal::Polarity configured_;
 };
 
-// An ADC channel: the plant's signal, in physical units, converted with the board's
+// An ADC channel: the machine's signal, in physical units, converted with the board's
 // scaling: quantised to whole counts and clipped at 0 and full scale.
 class SimAnalogInput final : public hal::AnalogInput {
  public:
-  SimAnalogInput(std::function<double()> plant_signal, hal::AnalogScaling scaling)
-      : plant_signal_(std::move(plant_signal)), scaling_(scaling) {}
+  SimAnalogInput(std::function<double()> machine_signal, hal::AnalogScaling scaling)
+      : machine_signal_(std::move(machine_signal)), scaling_(scaling) {}
 
-  // Fault injection: the channel converts fault(the plant's signal) instead, in physical
+  // Fault injection: the channel converts fault(the machine's signal) instead, in physical
   // units before the converter (so open, shorted and stuck wiring all look as they do).
   void set_fault(std::function<double(double)> fault) { fault_ = std::move(fault); }
   void clear_fault() { fault_ = nullptr; }
@@ -84,13 +84,13 @@ class SimAnalogInput final : public hal::AnalogInput {
 
  private:
   hal::Result<hal::Counts> do_read() override {
-    const double plant = plant_signal_();
-    const double seen = fault_ ? fault_(plant) : plant;
+    const double machine = machine_signal_();
+    const double seen = fault_ ? fault_(machine) : machine;
     return {scaling_.to_counts(static_cast<float>(seen)),
             failing_ ? hal::Status::timeout : hal::Status::ok};
   }
 
-  std::function<double()> plant_signal_;
+  std::function<double()> machine_signal_;
   std::function<double(double)> fault_;
   hal::AnalogScaling scaling_;
   bool failing_ = false;
