@@ -16,4 +16,12 @@ add_library(firmware STATIC
 target_include_directories(firmware PUBLIC include)
 target_link_libraries(firmware PUBLIC hal control identification)
 saw_firmware_library(firmware)
+
+# The production definitions of the firmware's link seams (firmware/seams.hpp): every
+# image, and every host test of the firmware alone, links them; the host rig links its
+# fault-injecting ones instead. An object library, so its definitions are in every
+# executable that links it, whatever the link order, and one that links both fails to.
+add_library(firmware_seams OBJECT src/seams.cpp)
+target_link_libraries(firmware_seams PRIVATE firmware)
+saw_firmware_library(firmware_seams)
 saw_hot_path(firmware SOURCES src/speed_loop.cpp src/load_loop.cpp src/cycle.cpp src/motion.cpp src/interlock.cpp)

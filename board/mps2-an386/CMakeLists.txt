@@ -18,8 +18,8 @@ saw_firmware_library(board_mps2)
 
 set(script ${CMAKE_CURRENT_SOURCE_DIR}/mps2-an386.ld)
 saw_add_image(saw-mps2 LINKER_SCRIPT ${script}
-  SOURCES src/main.cpp src/vectors.cpp LIBS board_mps2 firmware)
+  SOURCES src/main.cpp src/vectors.cpp LIBS board_mps2 firmware firmware_seams)
 saw_add_image(saw-mps2-pil LINKER_SCRIPT ${script}
-  SOURCES src/pil_main.cpp src/vectors.cpp LIBS board_mps2 firmware)
+  SOURCES src/pil_main.cpp src/vectors.cpp LIBS board_mps2 firmware firmware_seams)
 
 target_include_directories(saw-mps2 PRIVATE src)

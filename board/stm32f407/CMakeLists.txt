@@ -30,7 +30,7 @@ saw_firmware_library(stm32f407)
 # image does not link.
 set(script ${CMAKE_CURRENT_SOURCE_DIR}/stm32f407.ld)
 saw_add_image(saw-stm32f407 LINKER_SCRIPT ${script}
-  SOURCES src/main.cpp src/vectors.cpp LIBS firmware stm32f407)
+  SOURCES src/main.cpp src/vectors.cpp LIBS firmware firmware_seams stm32f407)
 # Every input section must be placed by the script: one it does not name fails the link
 # instead of landing wherever the linker puts orphans (the parameter sectors included).
 target_link_options(saw-stm32f407 PRIVATE -Wl,--orphan-handling=error)

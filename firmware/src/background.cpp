@@ -34,10 +34,10 @@ void Firmware::reply_ok(const char* text) {
   send(w.data(), w.size());
 }
 
-void Firmware::reply_error(int code, const char* message) {
+void Firmware::reply_error(ErrorCode error, const char* message) {
   char line[128];
   TextWriter w(line, sizeof(line));
-  w.text("ERR ").integer(code).character(' ').text(message);
+  w.text("ERR ").integer(code(error)).character(' ').text(message);
   send(w.data(), w.size());
 }
 
@@ -72,7 +72,7 @@ control::SelfTunerConfig<float> tuner_config(const Config& c) {
 void Firmware::forward_command(CycleCommand c) {
   pending_id_ = next_command_id_++;
   if (!commands_.push({pending_id_, c})) {
-    reply_error(kErrBusy, "busy");
+    reply_error(ErrorCode::busy, "busy");
     return;
   }
   awaiting_reply_ = true;
@@ -93,7 +93,7 @@ void Firmware::handle_reply(const CommandReply& reply) {
         w.character(' ').text(kFaults[f].name);
       }
     }
-    reply_error(kErrFaultsLatched, w.data());
+    reply_error(ErrorCode::faults_latched, w.data());
     return;
   }
   switch (reply.result) {
@@ -101,13 +101,13 @@ void Firmware::handle_reply(const CommandReply& reply) {
       reply_ok("");
       break;
     case CommandResult::wrong_state:
-      reply_error(kErrWrongState, "not allowed in this state");
+      reply_error(ErrorCode::wrong_state, "not allowed in this state");
       break;
     case CommandResult::faults_latched:
-      reply_error(kErrFaultsLatched, "faults latched: RESET first");
+      reply_error(ErrorCode::faults_latched, "faults latched: RESET first");
       break;
     case CommandResult::log_not_loaded:
-      reply_error(kErrLogNotLoaded, "no log loaded: LOADED first");
+      reply_error(ErrorCode::log_not_loaded, "no log loaded: LOADED first");
       break;
   }
 }
@@ -142,7 +142,7 @@ void Firmware::background() {
   const std::int64_t now_us = io_.clock.now().since_boot().count_us();
   if (awaiting_reply_ && now_us - awaiting_since_us_ > kReplyTimeoutUs) {
     awaiting_reply_ = false;
-    reply_error(kErrBusy, "no answer from the control loop");
+    reply_error(ErrorCode::busy, "no answer from the control loop");
   }
   // One line at a time: while a command waits for the 5 ms loop, input stays queued in
   // the port, so replies keep the order of the commands.
@@ -157,9 +157,9 @@ void Firmware::background() {
     }
     last_link_rx_ms_.store(static_cast<std::uint32_t>(now_us / 1000), std::memory_order_release);
     if (e == LineAssembler::Event::too_long) {
-      reply_error(kErrLineTooLong, "line too long");
+      reply_error(ErrorCode::line_too_long, "line too long");
     } else if (e == LineAssembler::Event::binary) {
-      reply_error(kErrBinary, "binary data");
+      reply_error(ErrorCode::binary, "binary data");
     } else {
       handle_line(assembler_.line(), assembler_.length());
     }

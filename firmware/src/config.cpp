@@ -3,24 +3,14 @@
 #include "firmware/parameter_table.hpp"
 
 namespace firmware {
-namespace {
-
-bool is_whole(float v) {
-  return static_cast<float>(static_cast<std::int32_t>(v)) == v;
-}
-
-}  // namespace
 
 ConfigCheck validate(const Config& c) {
   for (std::size_t i = 0; i < kParameterCount; ++i) {
     const ParameterInfo& p = kParameters[i];
-    const float v = c.*p.field;
+    const float v = p.field.get(c);
     // The negated comparison also catches NaN.
     if (!(v >= p.minimum && v <= p.maximum)) {
       return {ConfigError::out_of_range, static_cast<int>(i)};
-    }
-    if (p.integer && !is_whole(v)) {
-      return {ConfigError::not_integer, static_cast<int>(i)};
     }
   }
   if (c.min_cut_feed_m_min >= c.max_cut_feed_m_min || c.entry_feed_m_min > c.max_cut_feed_m_min ||
@@ -34,6 +24,17 @@ ConfigCheck validate(const Config& c) {
     return {ConfigError::inconsistent_kj, -1};
   }
   return {ConfigError::none, -1};
+}
+
+ConfigError assign(const ParameterInfo& p, Config& c, float v) {
+  if (!(v >= p.minimum && v <= p.maximum)) {
+    return ConfigError::out_of_range;
+  }
+  if (!p.field.holds(v)) {
+    return ConfigError::not_integer;
+  }
+  p.field.set(c, v);
+  return ConfigError::none;
 }
 
 int find_parameter(const char* name, std::size_t length) {

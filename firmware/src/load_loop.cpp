@@ -1,9 +1,8 @@
 // The 40 ms tick: the saw current over the last eight 5 ms samples, identification,
 // self-tuning, the load-current PID, slow supervision (supervisor.cpp), telemetry and the watchdog.
-#include <limits>
-
 #include "control/numeric.hpp"
 #include "firmware/firmware.hpp"
+#include "firmware/seams.hpp"
 #include "supervisor.hpp"
 
 namespace firmware {
@@ -28,8 +27,8 @@ identification::KjEstimatorConfig<float> estimator_config(const Config& c) {
   e.kj_max_a_per_rpm = c.kj_max_a_per_rpm;
   e.kj_initial_a_per_rpm = c.kj_initial_a_per_rpm;
   e.min_speed_rpm = rpm_from_m_min(c.excitation_min_feed_m_min, c.feed_per_rpm_m_s);
-  e.form = c.paper_literal_model >= 0.5F ? identification::ModelForm::paper_literal
-                                         : identification::ModelForm::zero_order_hold;
+  e.form = c.paper_literal_model ? identification::ModelForm::paper_literal
+                                 : identification::ModelForm::zero_order_hold;
   return e;
 }
 
@@ -62,11 +61,7 @@ void Firmware::run_identification_and_control(const TickWindow& w, float load_cu
   float estimate = estimator_.kj_a_per_rpm();
   if (s == CycleState::entry || s == CycleState::cut) {
     estimator_.update({load_current_a, speed_rpm}, {w.cutting, w.saturated});
-    estimate = estimator_.kj_a_per_rpm();
-    if (poison_estimate_.load(std::memory_order_acquire)) {
-      poison_estimate_.store(false, std::memory_order_relaxed);
-      estimate = std::numeric_limits<float>::quiet_NaN();
-    }
+    estimate = seams::estimate_in_use(estimator_.kj_a_per_rpm());
   }
   // An estimate that is not a positive number is a computation fault (a corrupted word,
   // an FPU fault): it is never used, and the supervisor hands over to the backup.
@@ -83,7 +78,7 @@ void Firmware::run_identification_and_control(const TickWindow& w, float load_cu
     const float kj = c.fixed_kj_a_per_rpm > 0.0F ? c.fixed_kj_a_per_rpm : estimate;
     const auto tuned = tuners_[active_tuner_.load(std::memory_order_acquire)].tune(kj);
     coefficients_ = tuned.coefficients;
-    if (c.monitor_only >= 0.5F) {
+    if (c.monitor_only) {
       // Monitor only: a fixed feed; the PID tracks it so leaving the mode is bumpless.
       feed_rpm_ = control::min(rpm_from_m_min(c.monitor_feed_m_min, c.feed_per_rpm_m_s),
                                load_pid_.limits().maximum);

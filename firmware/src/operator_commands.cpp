@@ -89,13 +89,13 @@ bool at_rest(CycleState s) {
 void Firmware::handle_get(const char* name, std::size_t name_length) {
   const int index = find_parameter(name, name_length);
   if (index < 0) {
-    reply_error(kErrUnknownParameter, "unknown parameter");
+    reply_error(ErrorCode::unknown_parameter, "unknown parameter");
     return;
   }
   const ParameterInfo& p = kParameters[index];
   char text[96];
   TextWriter w(text, sizeof(text));
-  w.text(p.name).character('=').number(bg_config_.*p.field).character(' ').text(p.unit);
+  w.text(p.name).character('=').number(p.field.get(bg_config_)).character(' ').text(p.unit);
   reply_ok(w.data());
 }
 
@@ -103,43 +103,43 @@ void Firmware::handle_set(const char* name, std::size_t name_length, const char*
                           std::size_t value_length) {
   const int index = find_parameter(name, name_length);
   if (index < 0) {
-    reply_error(kErrUnknownParameter, "unknown parameter");
+    reply_error(ErrorCode::unknown_parameter, "unknown parameter");
     return;
   }
   const ParameterInfo& p = kParameters[index];
   float v = 0.0F;
   if (!parse_float(value, value_length, v)) {
-    reply_error(kErrBadNumber, "bad number");
+    reply_error(ErrorCode::bad_number, "bad number");
     return;
   }
   Config candidate = bg_config_;
-  candidate.*p.field = v;
-  const ConfigCheck check = validate(candidate);
-  if (check.error == ConfigError::out_of_range || check.error == ConfigError::not_integer) {
+  const ConfigError assigned = assign(p, candidate, v);
+  if (assigned != ConfigError::none) {
     char text[96];
     TextWriter w(text, sizeof(text));
-    w.text(check.error == ConfigError::not_integer ? "not a whole number: " : "out of range: ")
+    w.text(assigned == ConfigError::not_integer ? "not a whole number: " : "out of range: ")
         .text(p.name)
         .text(" in [")
         .number(p.minimum)
         .text(", ")
         .number(p.maximum)
         .character(']');
-    reply_error(kErrOutOfRange, w.data());
+    reply_error(ErrorCode::out_of_range, w.data());
     return;
   }
+  const ConfigCheck check = validate(candidate);
   if (check.error != ConfigError::none) {
-    reply_error(kErrInconsistent, check.error == ConfigError::inconsistent_kj
-                                      ? "inconsistent with kj_min < kj_initial < kj_max"
-                                      : "inconsistent with the other feeds");
+    reply_error(ErrorCode::inconsistent, check.error == ConfigError::inconsistent_kj
+                                             ? "inconsistent with kj_min < kj_initial < kj_max"
+                                             : "inconsistent with the other feeds");
     return;
   }
   // The same value again needs no rebuild: the table in use is already built for it.
-  if (p.takes == Takes::retune && candidate.*p.field != bg_config_.*p.field) {
+  if (p.takes == Takes::retune && p.field.word(candidate) != p.field.word(bg_config_)) {
     // Build the spare tuner; only a table that builds replaces the one in use.
     const std::uint32_t spare = 1U - active_tuner_.load(std::memory_order_acquire);
     if (tuners_[spare].configure(tuner_config(candidate)) != control::TunerError::none) {
-      reply_error(kErrOutOfRange, "the tuner cannot be built with that value");
+      reply_error(ErrorCode::out_of_range, "the tuner cannot be built with that value");
       return;
     }
     active_tuner_.store(spare, std::memory_order_release);
@@ -148,7 +148,7 @@ void Firmware::handle_set(const char* name, std::size_t name_length, const char*
   publish_config();
   char text[96];
   TextWriter w(text, sizeof(text));
-  w.text(p.name).character('=').number(v);
+  w.text(p.name).character('=').number(p.field.get(candidate));
   reply_ok(w.data());
 }
 
@@ -160,13 +160,13 @@ void Firmware::handle_line(const char* line, std::size_t length) {
     return;  // an empty line is not a command
   }
   if (extra) {
-    reply_error(kErrSyntax, "too many words");
+    reply_error(ErrorCode::syntax, "too many words");
     return;
   }
   for (const CycleWord& c : kCycleWords) {
     if (is(t[0], c.word)) {
       if (n != 1) {
-        reply_error(kErrSyntax, "takes no argument");
+        reply_error(ErrorCode::syntax, "takes no argument");
       } else {
         forward_command(c.command);
       }
@@ -178,7 +178,7 @@ void Firmware::handle_line(const char* line, std::size_t length) {
       out = is(t[1], "ON");
       return true;
     }
-    reply_error(kErrSyntax, "expects ON or OFF");
+    reply_error(ErrorCode::syntax, "expects ON or OFF");
     return false;
   };
   if (is(t[0], "VERSION") && n == 1) {
@@ -218,7 +218,7 @@ void Firmware::handle_line(const char* line, std::size_t length) {
     }
   } else if (is(t[0], "SAVE") && n == 1) {
     if (!at_rest(bg_status_.state)) {
-      reply_error(kErrWrongState, "save only with the carriage at rest");
+      reply_error(ErrorCode::wrong_state, "save only with the carriage at rest");
       return;
     }
     store_writes_.fetch_add(1U, std::memory_order_release);  // odd: the CPU may stall
@@ -230,7 +230,7 @@ void Firmware::handle_line(const char* line, std::size_t length) {
       w.text("saved sequence=").unsigned_integer(storage_.sequence());
       reply_ok(w.data());
     } else {
-      reply_error(kErrStorage, "parameter store write failed; the previous copy is kept");
+      reply_error(ErrorCode::storage, "parameter store write failed; the previous copy is kept");
     }
   } else if (is(t[0], "DEFAULTS") && n == 1) {
     const std::uint32_t spare = 1U - active_tuner_.load(std::memory_order_acquire);
@@ -245,7 +245,7 @@ void Firmware::handle_line(const char* line, std::size_t length) {
                        is(t[0], "FAULTS") || is(t[0], "PARAMS") || is(t[0], "LOG") ||
                        is(t[0], "GET") || is(t[0], "SET") || is(t[0], "OVERRIDE") ||
                        is(t[0], "SAVE") || is(t[0], "DEFAULTS");
-    reply_error(known ? kErrSyntax : kErrUnknownCommand,
+    reply_error(known ? ErrorCode::syntax : ErrorCode::unknown_command,
                 known ? "wrong number of arguments" : "unknown command");
   }
 }

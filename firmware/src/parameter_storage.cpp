@@ -9,10 +9,13 @@ namespace firmware {
 namespace {
 
 // Record layout, little-endian: magic u32, format version u16, parameter count u16,
-// sequence u32, CRC-32 u32, then kParameterCount floats in table order.
+// sequence u32, CRC-32 u32, then one 32-bit word per parameter in table order: a real's
+// float bits, a count, a flag's 0 or 1. Format 1 (saw-feed 0.4) stored every parameter
+// as a float; such a copy still loads, converted (migrate_word).
 constexpr std::size_t kHeaderBytes = 16;
 constexpr std::size_t kPayloadBytes = kParameterCount * 4;
 constexpr std::size_t kRecordBytes = kHeaderBytes + kPayloadBytes;
+constexpr std::uint16_t kFloatsOnlyFormat = 1;
 
 void put32(std::uint8_t* p, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) {
@@ -30,7 +33,7 @@ std::uint32_t get32(const std::uint8_t* p) {
 
 void encode(const Config& c, std::uint32_t sequence, std::uint8_t* record) {
   for (std::size_t i = 0; i < kParameterCount; ++i) {
-    put32(record + kHeaderBytes + 4 * i, std::bit_cast<std::uint32_t>(c.*kParameters[i].field));
+    put32(record + kHeaderBytes + 4 * i, kParameters[i].field.word(c));
   }
   put32(record, ParameterStorage::kMagic);
   record[4] = static_cast<std::uint8_t>(ParameterStorage::kFormatVersion & 0xFFU);
@@ -41,6 +44,33 @@ void encode(const Config& c, std::uint32_t sequence, std::uint8_t* record) {
   // The CRC covers the header up to itself and the whole payload.
   const std::uint32_t crc = crc32(record + kHeaderBytes, kPayloadBytes, crc32(record, 12));
   put32(record + 12, crc);
+}
+
+// A format-1 word, a float whatever the type, into `c`: false for a count or a flag that
+// is not a whole number, or a flag other than 0 or 1.
+bool migrate_word(const ParameterField& f, Config& c, std::uint32_t word) {
+  const auto v = std::bit_cast<float>(word);
+  if (f.type() == ParameterType::real) {
+    f.set(c, v);
+    return true;
+  }
+  if (!ParameterField::whole(v) || (f.type() == ParameterType::flag && v > 1.0F)) {
+    return false;
+  }
+  f.set(c, v);
+  return true;
+}
+
+// The payload of a checked record into `c`; false if a word is none its type holds.
+bool decode(const std::uint8_t* record, std::uint16_t version, Config& c) {
+  bool whole = true;
+  for (std::size_t i = 0; i < kParameterCount; ++i) {
+    const std::uint32_t word = get32(record + kHeaderBytes + 4 * i);
+    const ParameterField& f = kParameters[i].field;
+    whole =
+        (version == kFloatsOnlyFormat ? migrate_word(f, c, word) : f.set_word(c, word)) && whole;
+  }
+  return whole;
 }
 
 // Sequence numbers wrap; the newer is the one ahead by less than half the range.
@@ -66,15 +96,14 @@ ParameterStorage::Copy ParameterStorage::read_copy(std::size_t sector) {
                                                   (static_cast<unsigned>(record[5]) << 8U));
   const auto count = static_cast<std::uint16_t>(static_cast<unsigned>(record[6]) |
                                                 (static_cast<unsigned>(record[7]) << 8U));
-  if (get32(record) != kMagic || version != kFormatVersion || count != kParameterCount ||
+  const bool known_format = version == kFormatVersion || version == kFloatsOnlyFormat;
+  if (get32(record) != kMagic || !known_format || count != kParameterCount ||
       get32(record + 12) != crc) {
     return copy;
   }
-  for (std::size_t i = 0; i < kParameterCount; ++i) {
-    copy.config.*kParameters[i].field = std::bit_cast<float>(get32(record + kHeaderBytes + 4 * i));
-  }
   // A copy that checks out but holds values this firmware would refuse is not used.
-  copy.valid = validate(copy.config).error == ConfigError::none;
+  copy.valid =
+      decode(record, version, copy.config) && validate(copy.config).error == ConfigError::none;
   copy.sequence = get32(record + 8);
   return copy;
 }

@@ -97,7 +97,7 @@ void Firmware::continue_listing() {
 void Firmware::send_parameter_line(const ParameterInfo& p) {
   char text[kMaxLineBytes];
   TextWriter w(text, sizeof(text));
-  w.text(p.name).character('=').number(bg_config_.*p.field);
+  w.text(p.name).character('=').number(p.field.get(bg_config_));
   w.character(' ').text(p.unit).text(" [").number(p.minimum).text(", ").number(p.maximum);
   w.character(']');
   reply_ok(w.data());

@@ -187,8 +187,7 @@ inline std::uint32_t Firmware::slow_checks(const TickWindow& w) {
   const Config& c = load_config_;
   std::uint32_t causes = 0;
   const bool identifying = w.state == CycleState::entry || w.state == CycleState::cut;
-  if (identifying && estimator_.health().consecutive_rejected >=
-                         static_cast<std::uint32_t>(c.estimator_reject_limit)) {
+  if (identifying && estimator_.health().consecutive_rejected >= c.estimator_reject_limit) {
     causes |= bit(Fault::estimator_unhealthy);
   }
   if (identifying && estimate_invalid_) {

@@ -50,7 +50,7 @@ TEST(Docs, ParameterTableMatchesTheCode) {
     const auto& c = it->second;
     ASSERT_GE(c.size(), 6U);
     EXPECT_EQ(c[1], p.unit) << p.name;
-    EXPECT_FLOAT_EQ(std::stof(c[2]), defaults.*p.field) << p.name << " default";
+    EXPECT_FLOAT_EQ(std::stof(c[2]), p.field.get(defaults)) << p.name << " default";
     EXPECT_FLOAT_EQ(std::stof(c[3]), p.minimum) << p.name << " minimum";
     EXPECT_FLOAT_EQ(std::stof(c[4]), p.maximum) << p.name << " maximum";
   }

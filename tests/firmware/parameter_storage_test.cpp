@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
+#include <vector>
+
 #include "board/sim/sim_parameter_store.hpp"
+#include "firmware/crc32.hpp"
 #include "firmware/parameter_table.hpp"
 
 namespace {
@@ -116,6 +121,109 @@ TEST(ParameterStorage, AWholeCopyWithValuesOutOfRangeIsNotUsed) {
   ASSERT_EQ(s.save(bad), StoreOutcome::saved);
   ParameterStorage reader(store);
   EXPECT_EQ(reader.load().outcome, StoreOutcome::corrupt);
+}
+
+// A record written by hand from the layout, in format `version` with `words` as its
+// payload, into sector 0 of `store`.
+void write_record(board::sim::SimParameterStore& store, std::uint16_t version,
+                  const std::vector<std::uint32_t>& words, std::uint32_t sequence) {
+  std::vector<std::uint8_t> r(16 + 4 * words.size());
+  const auto put32 = [&](std::size_t at, std::uint32_t v) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      r[at + i] = static_cast<std::uint8_t>(v >> (8U * i));
+    }
+  };
+  put32(0, ParameterStorage::kMagic);
+  r[4] = static_cast<std::uint8_t>(version);
+  r[6] = static_cast<std::uint8_t>(words.size());
+  put32(8, sequence);
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    put32(16 + 4 * i, words[i]);
+  }
+  put32(12, firmware::crc32(r.data() + 16, 4 * words.size(), firmware::crc32(r.data(), 12)));
+  store.erase_sector(0);
+  store.program(0, r.data(), r.size());
+}
+
+// The words of `c` as format 1 stored them: every parameter a float.
+std::vector<std::uint32_t> floats_only(const Config& c) {
+  std::vector<std::uint32_t> words;
+  for (const auto& p : firmware::kParameters) {
+    words.push_back(std::bit_cast<std::uint32_t>(p.field.get(c)));
+  }
+  return words;
+}
+
+std::size_t index_of(const char* name) {
+  return static_cast<std::size_t>(
+      firmware::find_parameter(name, std::char_traits<char>::length(name)));
+}
+
+TEST(ParameterStorage, CountsAndFlagsAreStoredAsWholeWords) {
+  board::sim::SimParameterStore store;
+  ParameterStorage s(store);
+  s.load();
+  Config c;
+  c.entry_samples = 12;
+  c.monitor_only = true;
+  ASSERT_EQ(s.save(c), StoreOutcome::saved);
+  std::uint32_t word = 0;
+  const auto read_word = [&](const char* name) {
+    std::uint8_t b[4] = {};
+    store.read(16 + 4 * index_of(name), b, 4);
+    word = static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8U;
+    return word;
+  };
+  EXPECT_EQ(read_word("entry_samples"), 12U);
+  EXPECT_EQ(read_word("monitor_only"), 1U);
+  EXPECT_EQ(read_word("paper_literal_model"), 0U);
+  ParameterStorage reader(store);
+  const auto r = reader.load();
+  ASSERT_EQ(r.outcome, StoreOutcome::loaded);
+  EXPECT_EQ(r.config.entry_samples, 12U);
+  EXPECT_TRUE(r.config.monitor_only);
+}
+
+// A store written by saw-feed 0.4 (format 1, every parameter a float) loads after an
+// upgrade: the operator's settings are not lost to the new format.
+TEST(ParameterStorage, AFormatOneCopyLoadsConverted) {
+  board::sim::SimParameterStore store;
+  Config c = changed(15.5F);
+  c.horizon_samples = 60;
+  c.monitor_only = true;
+  write_record(store, 1, floats_only(c), 7);
+  ParameterStorage reader(store);
+  const auto r = reader.load();
+  ASSERT_EQ(r.outcome, StoreOutcome::loaded);
+  EXPECT_EQ(r.sequence, 7U);
+  EXPECT_EQ(r.config.current_setpoint_a, 15.5F);
+  EXPECT_EQ(r.config.horizon_samples, 60U);
+  EXPECT_TRUE(r.config.monitor_only);
+  EXPECT_FALSE(r.config.paper_literal_model);
+}
+
+TEST(ParameterStorage, AWordItsTypeCannotHoldMakesTheCopyInvalid) {
+  board::sim::SimParameterStore store;
+  std::vector<std::uint32_t> words = floats_only(Config{});
+  words[index_of("entry_samples")] = std::bit_cast<std::uint32_t>(8.5F);
+  write_record(store, 1, words, 1);
+  EXPECT_EQ(ParameterStorage(store).load().outcome, StoreOutcome::corrupt)
+      << "a format-1 count with a fraction";
+  words = floats_only(Config{});
+  words[index_of("monitor_only")] = std::bit_cast<std::uint32_t>(2.0F);
+  write_record(store, 1, words, 1);
+  EXPECT_EQ(ParameterStorage(store).load().outcome, StoreOutcome::corrupt)
+      << "a format-1 flag of 2";
+  words.clear();
+  for (const auto& p : firmware::kParameters) {
+    words.push_back(p.field.word(Config{}));
+  }
+  write_record(store, ParameterStorage::kFormatVersion, words, 1);
+  EXPECT_EQ(ParameterStorage(store).load().outcome, StoreOutcome::loaded) << "the defaults, typed";
+  words[index_of("monitor_only")] = 2U;
+  write_record(store, ParameterStorage::kFormatVersion, words, 1);
+  EXPECT_EQ(ParameterStorage(store).load().outcome, StoreOutcome::corrupt)
+      << "a format-2 flag word of 2, under a good CRC";
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "rig/fault_injection.hpp"
 #include "supervisor_fixture.hpp"
 
 namespace saw::test {
@@ -61,7 +62,7 @@ INSTANTIATE_TEST_SUITE_P(Windows, RejectedWindows, testing::Values(3, 4));
 
 TEST_F(Supervisor, ANonFiniteEstimateInTheCutHandsOverToTheBackup) {
   run_to(CycleState::cut);
-  sim_.firmware().inject_non_finite_estimate();
+  rig::inject_non_finite_estimate();
   const int took = ms_until([&] { return latched(Fault::estimator_unhealthy); }, 200);
   ASSERT_GE(took, 0);
   EXPECT_LE(took, 40.0 + kPeriodMs);
@@ -73,7 +74,7 @@ TEST_F(Supervisor, ANonFiniteEstimateInTheCutHandsOverToTheBackup) {
 
 TEST_F(Supervisor, ANonFiniteEstimateCountsOnlyWhereAnEstimateIsUsed) {
   // The corrupted estimate waits for the next one the loop uses: the entry.
-  sim_.firmware().inject_non_finite_estimate();
+  rig::inject_non_finite_estimate();
   sim_.run_for_ms(500);
   EXPECT_FALSE(any_fault());
   run_to(CycleState::entry);

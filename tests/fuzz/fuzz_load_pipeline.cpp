@@ -60,8 +60,8 @@ float value_of(const std::uint8_t* p, bool raw) {
 
 Config config_from(unsigned header) {
   Config c;
-  c.paper_literal_model = (header & 1U) != 0U ? 1.0F : 0.0F;
-  c.monitor_only = (header & 2U) != 0U ? 1.0F : 0.0F;
+  c.paper_literal_model = (header & 1U) != 0U;
+  c.monitor_only = (header & 2U) != 0U;
   constexpr float kOverrides[] = {100.0F, 80.0F, 50.0F, 10.0F};
   c.feed_override_percent = kOverrides[(header >> 2U) & 3U];
   require(firmware::validate(c).error == firmware::ConfigError::none, "a valid configuration");
@@ -164,7 +164,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         require(same(coefficients, last), "a tuner fallback is the last good set, exactly");
       }
       const float held = pid.output();
-      if (c.monitor_only >= 0.5F) {
+      if (c.monitor_only) {
         feed = control::min(rpm_from_m_min(c.monitor_feed_m_min, k1), pid.limits().maximum);
         pid.switch_in(feed, error);
       } else {

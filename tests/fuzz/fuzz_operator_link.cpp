@@ -210,7 +210,7 @@ class CutEndWatch {
   static bool at_defaults(const firmware::Config& c) {
     const firmware::Config defaults{};
     for (const firmware::ParameterInfo& p : firmware::kParameters) {
-      if (!(c.*p.field == defaults.*p.field)) {
+      if (p.field.word(c) != p.field.word(defaults)) {
         return false;
       }
     }

@@ -34,7 +34,8 @@ using saw::fuzz::require;
 
 // The record of parameter_storage.cpp, little-endian: magic u32, format version u16,
 // parameter count u16, sequence u32, CRC-32 u32 (over the 12 bytes before it and the
-// payload), then every parameter as a float in table order.
+// payload), then one word per parameter in table order: in format 2 by its type (a
+// float's bits, a count, a flag's 0 or 1), in format 1 a float whatever the type.
 constexpr std::size_t kHeaderBytes = 16;
 constexpr std::size_t kRecordBytes = kHeaderBytes + 4 * firmware::kParameterCount;
 
@@ -113,9 +114,37 @@ std::uint32_t get32(const std::uint8_t* p) {
 
 bool same(const Config& a, const Config& b) {
   for (const firmware::ParameterInfo& p : firmware::kParameters) {
-    if (std::bit_cast<std::uint32_t>(a.*p.field) != std::bit_cast<std::uint32_t>(b.*p.field)) {
+    if (p.field.word(a) != p.field.word(b)) {
       return false;
     }
+  }
+  return true;
+}
+
+// One parameter's word into `c`, as the layout defines it.
+bool reference_word(const firmware::ParameterInfo& p, unsigned version, std::uint32_t word,
+                    Config& c) {
+  using firmware::ParameterType;
+  const ParameterType type = p.field.type();
+  if (version == 1U) {
+    const auto v = std::bit_cast<float>(word);
+    const bool whole = v >= 0.0F && v < 4294967296.0F && std::floor(v) == v;
+    if (type != ParameterType::real && (!whole || (type == ParameterType::flag && v > 1.0F))) {
+      return false;
+    }
+    p.field.set(c, v);
+    return true;
+  }
+  if (type == ParameterType::flag && word > 1U) {
+    return false;
+  }
+  if (type == ParameterType::real) {
+    p.field.set(c, std::bit_cast<float>(word));
+  } else if (type == ParameterType::count) {
+    // Exact for every count the limits allow; a larger one fails validation either way.
+    p.field.set(c, static_cast<float>(word));
+  } else {
+    p.field.set(c, word == 1U ? 1.0F : 0.0F);
   }
   return true;
 }
@@ -130,16 +159,18 @@ std::optional<Copy> reference_copy(const std::vector<std::uint8_t>& image, std::
   const std::uint8_t* r = image.data() + base;
   const std::uint32_t crc =
       firmware::crc32(r + kHeaderBytes, kRecordBytes - kHeaderBytes, firmware::crc32(r, 12));
-  const bool header_ok = get32(r) == ParameterStorage::kMagic &&
-                         get16(r + 4) == ParameterStorage::kFormatVersion &&
+  const unsigned version = get16(r + 4);
+  const bool header_ok = get32(r) == ParameterStorage::kMagic && (version == 1U || version == 2U) &&
                          get16(r + 6) == firmware::kParameterCount && get32(r + 12) == crc;
   if (!header_ok) {
     return std::nullopt;
   }
   Copy c{get32(r + 8), Config{}};
   for (std::size_t i = 0; i < firmware::kParameterCount; ++i) {
-    c.config.*firmware::kParameters[i].field =
-        std::bit_cast<float>(get32(r + kHeaderBytes + 4 * i));
+    if (!reference_word(firmware::kParameters[i], version, get32(r + kHeaderBytes + 4 * i),
+                        c.config)) {
+      return std::nullopt;  // a word its parameter's type cannot hold
+    }
   }
   if (firmware::validate(c.config).error != firmware::ConfigError::none) {
     return std::nullopt;  // whole, but a value this firmware refuses
@@ -216,7 +247,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(firmware::validate(loaded.config).error == firmware::ConfigError::none,
             "a loaded configuration passes the firmware's validation");
     for (const firmware::ParameterInfo& p : firmware::kParameters) {
-      require(std::isfinite(loaded.config.*p.field), "a loaded parameter is finite");
+      require(std::isfinite(p.field.get(loaded.config)), "a loaded parameter is finite");
     }
   }
 

@@ -128,7 +128,8 @@ inline void check_reply(std::string_view line) {
                 !w[1].starts_with('-'),
             "ERR <code> <message>");
     const double code = number_of(w[1], "error code");
-    require(code >= firmware::kErrUnknownCommand && code <= firmware::kErrInconsistent,
+    require(code >= firmware::code(firmware::kFirstErrorCode) &&
+                code <= firmware::code(firmware::kLastErrorCode),
             "an error code of the protocol's table");
     require(!w[2].empty(), "an error has a message");
     return;

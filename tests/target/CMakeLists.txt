@@ -67,7 +67,7 @@ foreach(check IN ITEMS periods:1 hang-speed:2 hang-load:3)
   set(image saw-mps2-check-${check_name})
   saw_add_image(${image} LINKER_SCRIPT ${test_script} HEAP
     SOURCES ${mps2_dir}/src/main.cpp ${mps2_dir}/src/vectors.cpp mps2_checks.cpp
-    LIBS board_mps2 firmware)
+    LIBS board_mps2 firmware firmware_seams)
   target_compile_definitions(${image} PRIVATE SAW_MPS2_CHECK=${check_number})
   target_include_directories(${image} PRIVATE ${mps2_dir}/src)
   add_test(NAME mps2.${check_name} COMMAND ${image})

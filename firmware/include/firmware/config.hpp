@@ -1,8 +1,10 @@
-// Every tunable of the firmware, in one validated struct. Units are in the names; the
-// limits and the reasoning for each default are in parameter_table.hpp and
-// docs/firmware.md. The paper's values are the defaults where they are sound (rho, r,
-// the 8-sample start, the 8 m/min entry, 17.9 A); the speed PI is derived from the
-// drive instead, because the paper's printed gains are not stable (digest item 3).
+// Every tunable of the firmware, in one validated struct. Units are in the names, and
+// each field has the type of what it holds: a physical value is a float, a count an
+// unsigned integer, a switch a bool. The limits and the reasoning for each default are in
+// parameter_table.hpp and docs/firmware.md. The paper's values are the defaults where
+// they are sound (rho, r, the 8-sample start, the 8 m/min entry, 17.9 A); the speed PI is
+// derived from the drive instead, because the PI gains the paper prints are not stable on
+// its own drive (docs/paper.md).
 #pragma once
 
 #include <cstdint>
@@ -20,7 +22,7 @@ struct Config {
   float feed_rise_m_min_per_s = 120.0F;  // recovery rate of the feed (2 m/s^2)
   float feed_fall_m_min_per_s = 150.0F;  // back-off rate, faster (2.5 m/s^2)
   float feed_override_percent = 100.0F;  // operator override, can only lower the feed
-  float monitor_only = 0.0F;             // 1: fixed feed, control loop open
+  bool monitor_only = false;             // fixed feed, control loop open
   float monitor_feed_m_min = 20.0F;      // the fixed feed of monitor-only mode
 
   // Travel.
@@ -32,20 +34,20 @@ struct Config {
 
   // Identification (docs/identification.md).
   float forgetting_factor = 0.6F;
-  float entry_samples = 8.0F;  // N of the one-shot start
+  std::uint32_t entry_samples = 8;  // N of the one-shot start
   float kj_initial_a_per_rpm = 0.0359F;
   float kj_min_a_per_rpm = 0.002F;
   float kj_max_a_per_rpm = 0.5F;
-  float excitation_min_feed_m_min = 2.4F;  // 40 rpm
-  float estimator_reject_limit = 25.0F;    // consecutive rejections before a fault (1 s)
-  float paper_literal_model = 0.0F;  // 1: the paper's eq. 3-6 as printed (for comparison only)
+  float excitation_min_feed_m_min = 2.4F;     // 40 rpm
+  std::uint32_t estimator_reject_limit = 25;  // consecutive rejections before a fault (1 s)
+  bool paper_literal_model = false;  // the paper's eq. 3-6 as printed (for comparison only)
 
   // Self-tuning (docs/self-tuning.md).
   float load_time_constant_s = 0.15F;  // T_j of the saw wheels (identification too)
   // r, per-unit. 1, not 0.5: robust to a heavy log's slower speed loop (docs/bench.md).
   float control_weight = 1.0F;
   float fixed_kj_a_per_rpm = 0.0F;  // > 0: tune for this K_j, not the estimate (no adaptation)
-  float horizon_samples = 40.0F;
+  std::uint32_t horizon_samples = 40;
   float speed_loop_time_constant_s = 0.03F;  // T_N of the closed speed loop, measured
   float speed_loop_gain = 1.0F;              // K_N
   float current_base_a = 35.9F;              // 1 pu: saw motor rated current
@@ -79,8 +81,8 @@ struct Config {
 
 enum class ConfigError : std::uint8_t {
   none,
-  out_of_range,        // a value outside its table limits (which one: error_index)
-  not_integer,         // an integer-valued parameter with a fraction
+  out_of_range,        // a value outside its table limits (which one: index)
+  not_integer,         // a count or a switch given a fraction (only from text)
   inconsistent_feeds,  // min > max, entry above the maximum, creep above approach
   inconsistent_kj,     // kj_min < kj_initial < kj_max violated
 };

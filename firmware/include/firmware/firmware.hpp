@@ -22,6 +22,7 @@
 #include "firmware/io.hpp"
 #include "firmware/line_assembler.hpp"
 #include "firmware/motion.hpp"
+#include "firmware/operator_commands.hpp"
 #include "firmware/parameter_storage.hpp"
 #include "firmware/production_log.hpp"
 #include "firmware/records.hpp"
@@ -65,11 +66,6 @@ class Firmware {
   StoreOutcome boot_store_outcome() const { return boot_store_; }
   const Config& staged_config() const { return bg_config_; }
   std::uint32_t telemetry_dropped() const { return bg_telemetry_dropped_; }
-
-  // Fault injection for the reliability campaign (docs/reliability.md): the next K_j
-  // estimate the 40 ms loop uses in the entry or the cut is NaN, as a corrupted word of
-  // the estimator's state or an FPU fault would leave it. Only the bench calls it.
-  void inject_non_finite_estimate() { poison_estimate_.store(true, std::memory_order_release); }
 
   // The interrupt entry points, public so a board's vector table (or a test acting
   // out a preemption) can call them.
@@ -171,7 +167,7 @@ class Firmware {
   void handle_reply(const CommandReply& reply);
   void send(const char* text, std::size_t length);
   void reply_ok(const char* text);
-  void reply_error(int code, const char* message);
+  void reply_error(ErrorCode error, const char* message);
   void flush_tx();
   void drain_records();
   void rebuild_tuner_if_needed(const Config& before);
@@ -234,7 +230,6 @@ class Firmware {
   // stalls the CPU through a sector erase (the STM32F407's for up to 0.5 s), so the
   // first tick after it is late by design, not an overrun. Saves happen at rest only.
   std::atomic<std::uint32_t> store_writes_{0};
-  std::atomic<bool> poison_estimate_{false};  // bench -> 40 ms (inject_non_finite_estimate)
 
   Io io_;
   Scaling scaling_;

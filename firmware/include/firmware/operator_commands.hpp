@@ -1,20 +1,32 @@
-// Error codes of the operator link (docs/protocol.md). Stable: tools match on them.
+// Error codes of the operator link (docs/protocol.md): `ERR <code> <message>`. Stable:
+// tools match on the numbers, so a code is never renumbered or reused.
 #pragma once
+
+#include <cstdint>
 
 namespace firmware {
 
-inline constexpr int kErrUnknownCommand = 1;
-inline constexpr int kErrBadNumber = 2;
-inline constexpr int kErrOutOfRange = 3;
-inline constexpr int kErrLineTooLong = 4;
-inline constexpr int kErrWrongState = 5;
-inline constexpr int kErrSyntax = 6;
-inline constexpr int kErrBinary = 7;
-inline constexpr int kErrUnknownParameter = 8;
-inline constexpr int kErrStorage = 9;
-inline constexpr int kErrBusy = 10;
-inline constexpr int kErrFaultsLatched = 11;
-inline constexpr int kErrLogNotLoaded = 12;
-inline constexpr int kErrInconsistent = 13;
+enum class ErrorCode : std::uint8_t {
+  unknown_command = 1,
+  bad_number = 2,
+  out_of_range = 3,
+  line_too_long = 4,
+  wrong_state = 5,
+  syntax = 6,
+  binary = 7,
+  unknown_parameter = 8,
+  storage = 9,
+  busy = 10,
+  faults_latched = 11,
+  log_not_loaded = 12,
+  inconsistent = 13,
+};
+
+inline constexpr ErrorCode kFirstErrorCode = ErrorCode::unknown_command;
+inline constexpr ErrorCode kLastErrorCode = ErrorCode::inconsistent;
+
+constexpr int code(ErrorCode e) {
+  return static_cast<int>(e);
+}
 
 }  // namespace firmware

@@ -35,7 +35,7 @@ struct LoadResult {
 class ParameterStorage {
  public:
   static constexpr std::uint32_t kMagic = 0x50574153U;  // "SAWP"
-  static constexpr std::uint16_t kFormatVersion = 1;
+  static constexpr std::uint16_t kFormatVersion = 2;    // typed words; 1 (all floats) loads too
 
   explicit ParameterStorage(hal::ParameterStore& store) : store_(store) {}
 

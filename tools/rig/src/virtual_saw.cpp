@@ -1,9 +1,13 @@
 #include "rig/virtual_saw.hpp"
 
+#include "rig/fault_injection.hpp"
+
 namespace rig {
 
 VirtualSaw::VirtualSaw(const plant_sim::Scenario& scenario, const plant_sim::PlantConfig& plant)
-    : plant_(scenario, plant) {}
+    : plant_(scenario, plant) {
+  clear_injected_faults();
+}
 
 const std::string& VirtualSaw::link_error() const {
   static const std::string kNone;

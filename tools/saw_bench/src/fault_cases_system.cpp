@@ -6,6 +6,7 @@
 
 #include "fault_cases.hpp"
 #include "firmware/parameter_table.hpp"
+#include "rig/fault_injection.hpp"
 
 namespace bench::cases {
 namespace {
@@ -142,7 +143,7 @@ void add_link_and_loop_cases(std::vector<FaultCase>& cases) {
   for (Phase p : {Phase::entry, Phase::cut}) {
     cases.push_back(make("non-finite K_j estimate", p, Expect::backup, Fault::estimator_unhealthy,
                          40.0 + budget(Fault::estimator_unhealthy), 500.0,
-                         [](rig::SimulatedSaw& s) { s.firmware().inject_non_finite_estimate(); }));
+                         [](rig::SimulatedSaw&) { rig::inject_non_finite_estimate(); }));
   }
 }
 

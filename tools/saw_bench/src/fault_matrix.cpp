@@ -42,7 +42,7 @@ std::string fault_names(std::uint32_t mask) {
 // Bit for bit, parameter by parameter (the table is every field that is stored).
 bool same_parameters(const firmware::Config& a, const firmware::Config& b) {
   for (const firmware::ParameterInfo& p : firmware::kParameters) {
-    if (std::bit_cast<std::uint32_t>(a.*p.field) != std::bit_cast<std::uint32_t>(b.*p.field)) {
+    if (p.field.word(a) != p.field.word(b)) {
       return false;
     }
   }
