@@ -1,15 +1,21 @@
-# The firmware application above the HAL: loops, cycle, supervisor, operator link and
-# parameters. Freestanding; the composition root of each board instantiates it.
+# The firmware application above the HAL: the three contexts (speed loop, load loop,
+# background) and what they own: the carriage cycle, the supervisor, the drive, the
+# operator link, the parameters. Freestanding; the composition root of each board
+# instantiates it.
 add_library(firmware STATIC
   src/background.cpp
+  src/command_relay.cpp
   src/config.cpp
   src/cycle.cpp
+  src/derived_config.cpp
   src/firmware.cpp
   src/interlock.cpp
+  src/link_transmitter.cpp
   src/load_loop.cpp
   src/motion.cpp
   src/operator_commands.cpp
   src/parameter_storage.cpp
+  src/parameters.cpp
   src/reports.cpp
   src/speed_loop.cpp
   src/text.cpp)
@@ -24,4 +30,6 @@ saw_firmware_library(firmware)
 add_library(firmware_seams OBJECT src/seams.cpp)
 target_link_libraries(firmware_seams PRIVATE firmware)
 saw_firmware_library(firmware_seams)
-saw_hot_path(firmware SOURCES src/speed_loop.cpp src/load_loop.cpp src/cycle.cpp src/motion.cpp src/interlock.cpp)
+# The loops' code, at -O3 in the size-optimised MCU build (docs/performance.md).
+saw_hot_path(firmware SOURCES src/speed_loop.cpp src/load_loop.cpp
+                              src/derived_config.cpp src/cycle.cpp src/motion.cpp src/interlock.cpp)

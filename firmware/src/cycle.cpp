@@ -5,8 +5,6 @@
 namespace firmware {
 namespace {
 
-// The entry feed is never above 8 m/min, whatever the configuration says.
-constexpr float kEntryFeedCapMMin = 8.0F;
 // The log face must appear within this distance of the entry cam (the entry gap is
 // 0.15 m), or there is no log where one should be.
 constexpr float kFaceSearchM = 0.6F;
@@ -161,7 +159,7 @@ void CarriageCycle::resolve_takeover(const CycleInputs& in, bool still, float st
 
 void CarriageCycle::step_approach(const CycleInputs& in, const Config& c, CycleOutputs& out) {
   const float k1 = c.feed_per_rpm_m_s;
-  const float entry_rpm = rpm_from_m_min(control::min(c.entry_feed_m_min, kEntryFeedCapMMin), k1);
+  const float entry = entry_rpm(c);
   out.direction = Direction::forward;
   // Plan to be down to entry feed 10 cm before the cam, with the speed loop's lag
   // planned in as on the return: the carriage trails a decelerating reference by
@@ -172,7 +170,7 @@ void CarriageCycle::step_approach(const CycleInputs& in, const Config& c, CycleO
   const float lag_m =
       control::abs(in.speed_rpm) * k1 * (c.speed_reference_filter_s + c.speed_loop_time_constant_s);
   const float to_cam = c.loading_to_entry_m - c.cam_half_width_m - kSettleM - in.position_m - lag_m;
-  const float profile = approach_speed_rpm(to_cam, entry_rpm, c.acceleration_m_s2 / k1, k1);
+  const float profile = approach_speed_rpm(to_cam, entry, c.acceleration_m_s2 / k1, k1);
   out.target_rpm = control::min(rpm_from_m_min(c.approach_feed_m_min, k1), profile);
   if (in.at_entry) {
     face_seen_ = false;
@@ -186,9 +184,7 @@ void CarriageCycle::step_approach(const CycleInputs& in, const Config& c, CycleO
 void CarriageCycle::step_entry(const CycleInputs& in, const Config& c, CycleOutputs& out) {
   out.direction = Direction::forward;
   // The entry feed, lowered by the 40 ms loop's guard if even it overloads the saw.
-  out.target_rpm = control::min(
-      rpm_from_m_min(control::min(c.entry_feed_m_min, kEntryFeedCapMMin), c.feed_per_rpm_m_s),
-      in.cut_feed_rpm);
+  out.target_rpm = control::min(entry_rpm(c), in.cut_feed_rpm);
   if (in.log_face && !face_seen_) {
     face_seen_ = true;
     face_position_m_ = in.position_m;

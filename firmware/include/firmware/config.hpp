@@ -9,6 +9,8 @@
 
 #include <cstdint>
 
+#include "control/numeric.hpp"
+
 namespace firmware {
 
 struct Config {
@@ -100,6 +102,20 @@ constexpr float rpm_from_m_min(float m_min, float feed_per_rpm_m_s) {
 }
 constexpr float m_min_from_rpm(float rpm, float feed_per_rpm_m_s) {
   return rpm * feed_per_rpm_m_s * 60.0F;
+}
+
+// The blade enters the wood at most this fast, whatever the configuration says: the
+// paper's 8 m/min, a ceiling the blade needs.
+inline constexpr float kEntryFeedCapMMin = 8.0F;
+
+// The entry feed as a speed, under the cap.
+constexpr float entry_rpm(const Config& c) {
+  return rpm_from_m_min(control::min(c.entry_feed_m_min, kEntryFeedCapMMin), c.feed_per_rpm_m_s);
+}
+
+// The load current setpoint after the operator's override.
+constexpr float effective_setpoint_a(const Config& c) {
+  return c.current_setpoint_a * c.feed_override_percent / 100.0F;
 }
 
 }  // namespace firmware

@@ -1,13 +1,12 @@
-// The records that pass between the firmware's contexts (handover.hpp carries them).
+// The records that pass between the firmware's contexts (mailboxes.hpp carries them).
 #pragma once
 
 #include <cstdint>
 
 #include "firmware/cycle.hpp"
+#include "firmware/timing.hpp"
 
 namespace firmware {
-
-inline constexpr int kTicksPerWindow = 8;  // 5 ms ticks per 40 ms tick
 
 struct TickSample {
   float saw_current_a;  // total, with the no-load current

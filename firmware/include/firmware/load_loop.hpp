@@ -1,0 +1,115 @@
+// The 40 ms context: the timer interrupt below the 5 ms one, and everything it owns.
+// Each tick takes the window of eight 5 ms samples, tracks the no-load current,
+// identifies K_j, retunes and steps the load-current PID (FeedControl), supervises
+// identification, tuning, the link and both loops' deadlines, keeps the board's
+// statistics, sends telemetry and feeds the watchdog.
+#pragma once
+
+#include <cstdint>
+
+#include "control/incremental_pid.hpp"
+#include "control/self_tuner.hpp"
+#include "firmware/config.hpp"
+#include "firmware/io.hpp"
+#include "firmware/mailboxes.hpp"
+#include "firmware/records.hpp"
+#include "firmware/supervisor.hpp"
+#include "identification/kj_estimator.hpp"
+
+namespace firmware {
+
+// What the 40 ms loop knows of the window it works on.
+struct LoadSample {
+  CycleState state;
+  CycleState previous;   // the state of the window before
+  float load_current_a;  // I_A: the mean saw current over the window, less I0
+  float speed_rpm;       // the mean tachometer speed over the window
+};
+
+// Identification and control: the K_j estimator (batch start, then forgetting-factor
+// RLS), the self-tuner and the incremental load-current PID, and the entry guard.
+class FeedControl {
+ public:
+  // Until the first cut sets them, the PID's limits are a placeholder band.
+  FeedControl() : pid_(control::OutputLimits<float>{0.0F, 1.0F}) {}
+
+  // The feed for the 5 ms loop: the PID's in the cut, the entry guard's in the entry,
+  // and in every other state the reference the 5 ms loop has (so a cut starts from it).
+  void step(const TickWindow& w, const LoadSample& s, const Config& c,
+            control::SelfTuner<float>& tuner);
+  void set_limits(const Config& c);
+
+  float feed_rpm() const { return feed_rpm_; }
+  bool estimate_invalid() const { return estimate_invalid_; }
+  const identification::KjEstimator<float>& estimator() const { return estimator_; }
+  const control::PidCoefficients<float>& coefficients() const { return coefficients_; }
+
+ private:
+  void step_cut(const TickWindow& w, const LoadSample& s, const Config& c, float estimate,
+                control::SelfTuner<float>& tuner);
+  void step_entry(const LoadSample& s, const Config& c, float estimate);
+
+  identification::KjEstimator<float> estimator_{};
+  control::IncrementalPid<float> pid_;
+  control::PidCoefficients<float> coefficients_{0.0F, 0.0F, 0.0F};
+  float feed_rpm_ = 0.0F;
+  bool estimate_invalid_ = false;  // the last K_j estimate was not a positive number
+};
+
+// One record per board cut: from the windows of its cut, sent when its tail stop begins.
+class BoardTracker {
+ public:
+  // The record of a board just finished, or nothing (false).
+  bool track(const TickWindow& w, const LoadSample& s, const Config& c, float kj,
+             BoardRecord& finished);
+
+ private:
+  BoardRecord board_{};
+  std::uint32_t windows_ = 0;
+  float feed_sum_ = 0.0F;
+  float current_sum_ = 0.0F;
+  float kj_sum_ = 0.0F;
+};
+
+class LoadLoop {
+ public:
+  struct Ends {
+    DoubleBuffer<PublishedConfig>::Reader config;
+    SeqLock<TickWindow>::Reader window;
+    DoubleBuffer<LoadOutput>::Writer load;
+    Queue<TelemetryRecord, 16>::Producer telemetry;
+    Queue<BoardRecord, 4>::Producer boards;
+    TunerBank::User tuner;
+    Signal<std::uint32_t>::Reader link_activity_ms;
+    Signal<bool>::Reader remote_control;
+    Signal<std::uint32_t>::Reader store_writes;
+  };
+
+  LoadLoop(const LoadIo& io, const Ends& ends);
+
+  // The published configuration adopted, the no-load current at its configured value,
+  // and a first answer for the 5 ms loop: no feed, nothing seen.
+  void start();
+  void tick();
+
+ private:
+  void adopt_config();
+  float track_no_load(const TickWindow& w, float saw_current_a);
+  LoadOutput answer(const TickWindow& w, const LoadSample& s, std::uint32_t causes);
+  std::uint32_t supervise(const TickWindow& w);
+  void publish_telemetry(const TickWindow& w, float load_current_a);
+
+  LoadIo io_;
+  Ends ends_;
+  Config config_{};
+  std::uint32_t config_sequence_ = 0;
+  LoadDeadlines deadlines_{};
+  FeedControl feed_{};
+  BoardTracker board_{};
+  float no_load_current_a_ = 18.0F;
+  CycleState previous_state_ = CycleState::idle;
+  std::uint32_t low_current_windows_ = 0;
+  bool current_seen_in_cut_ = false;  // the load current has built up since the cut (re)started
+};
+
+}  // namespace firmware
