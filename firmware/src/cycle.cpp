@@ -42,30 +42,41 @@ void CarriageCycle::enter(CycleState s) {
   reaching_cam_ = false;
 }
 
-CommandResult CarriageCycle::command(CycleCommand c, bool faults_latched) {
+// The commands that always act, faults or not: they only ever make the carriage safer
+// (or are the reset itself). True if `c` is one of them.
+bool CarriageCycle::command_any_time(CycleCommand c) {
   switch (c) {
     case CycleCommand::stop:
       if (state_ != CycleState::stopped && state_ != CycleState::backup) {
         enter(CycleState::stopping);
       }
-      return CommandResult::accepted;
+      return true;
     case CycleCommand::hold:
       if (moving_state()) {
         held_ = state_;
         enter(CycleState::hold);
       }
-      return CommandResult::accepted;
+      return true;
     case CycleCommand::reset:
-      return CommandResult::accepted;  // the caller clears the faults
+      return true;  // the caller clears the faults
     case CycleCommand::to_backup:
       enter(CycleState::backup);
-      return CommandResult::accepted;
+      return true;
     default:
-      break;
+      return false;
   }
-  if (faults_latched && c != CycleCommand::log_loaded) {
-    return CommandResult::faults_latched;
-  }
+}
+
+// The commands that move the carriage on: each only from its own state.
+CommandResult CarriageCycle::command_from_state(CycleCommand c) {
+  // From this state, to that one, and what else the command does.
+  const auto from = [this](CycleState required, CycleState next) {
+    if (state_ != required) {
+      return CommandResult::wrong_state;
+    }
+    enter(next);
+    return CommandResult::accepted;
+  };
   switch (c) {
     case CycleCommand::log_loaded:
       if (state_ != CycleState::idle) {
@@ -84,42 +95,37 @@ CommandResult CarriageCycle::command(CycleCommand c, bool faults_latched) {
       enter(CycleState::approach);
       return CommandResult::accepted;
     case CycleCommand::resume:
-      if (state_ != CycleState::hold) {
-        return CommandResult::wrong_state;
-      }
-      enter(held_);
-      return CommandResult::accepted;
+      return from(CycleState::hold, held_);
     case CycleCommand::next_board:
-      if (state_ != CycleState::set_next_board) {
-        return CommandResult::wrong_state;
+      if (state_ == CycleState::set_next_board) {
+        face_seen_ = false;
+        tail_seen_ = false;
+        entry_travel_m_ = 0.0F;
       }
-      face_seen_ = false;
-      tail_seen_ = false;
-      entry_travel_m_ = 0.0F;
-      enter(CycleState::entry);
-      return CommandResult::accepted;
+      return from(CycleState::set_next_board, CycleState::entry);
     case CycleCommand::last_board:
-      if (state_ != CycleState::set_next_board) {
-        return CommandResult::wrong_state;
-      }
-      enter(CycleState::return_to_loading);
-      return CommandResult::accepted;
+      return from(CycleState::set_next_board, CycleState::return_to_loading);
     case CycleCommand::home:
-      if (state_ != CycleState::stopped) {
-        return CommandResult::wrong_state;
-      }
-      enter(CycleState::return_to_loading);
-      return CommandResult::accepted;
-    case CycleCommand::to_computer:
-      if (state_ != CycleState::backup) {
-        return CommandResult::wrong_state;
-      }
-      enter(CycleState::stopped);  // step() decides cut or stop from what it sees
-      held_ = CycleState::backup;
-      return CommandResult::accepted;
+      return from(CycleState::stopped, CycleState::return_to_loading);
+    case CycleCommand::to_computer: {
+      // step() decides cut or stop from what it sees.
+      const CommandResult r = from(CycleState::backup, CycleState::stopped);
+      held_ = r == CommandResult::accepted ? CycleState::backup : held_;
+      return r;
+    }
     default:
       return CommandResult::wrong_state;
   }
+}
+
+CommandResult CarriageCycle::command(CycleCommand c, bool faults_latched) {
+  if (command_any_time(c)) {
+    return CommandResult::accepted;
+  }
+  if (faults_latched && c != CycleCommand::log_loaded) {
+    return CommandResult::faults_latched;
+  }
+  return command_from_state(c);
 }
 
 void CarriageCycle::react_to_faults(const CycleInputs& in, CycleOutputs& out) {

@@ -162,63 +162,56 @@ TextWriter& TextWriter::number(float value) {
   return trimmed(value, decimals);
 }
 
-bool parse_float(const char* text, std::size_t length, float& out) {
-  std::size_t i = 0;
+namespace {
+
+// The digits of a decimal number, with or without a fraction: the mantissa, how many
+// digits it has and how many of them follow the point. Advances `i` past them.
+struct Mantissa {
+  std::uint64_t value = 0;
+  int digits = 0;
+  int fraction_digits = 0;
+};
+Mantissa parse_mantissa(const char* text, std::size_t length, std::size_t& i) {
+  Mantissa m;
+  for (; i < length && text[i] >= '0' && text[i] <= '9'; ++i, ++m.digits) {
+    m.value = m.value * 10U + static_cast<std::uint64_t>(text[i] - '0');
+  }
+  if (i < length && text[i] == '.') {
+    for (++i; i < length && text[i] >= '0' && text[i] <= '9';
+         ++i, ++m.digits, ++m.fraction_digits) {
+      m.value = m.value * 10U + static_cast<std::uint64_t>(text[i] - '0');
+    }
+  }
+  return m;
+}
+
+// An optional exponent, "e" or "E", a sign and one to three digits. False if it is
+// malformed; advances `i` past it.
+bool parse_exponent(const char* text, std::size_t length, std::size_t& i, int& exponent) {
+  exponent = 0;
+  if (i == length || (text[i] != 'e' && text[i] != 'E')) {
+    return true;
+  }
+  ++i;
   bool negative = false;
   if (i < length && (text[i] == '+' || text[i] == '-')) {
     negative = text[i] == '-';
     ++i;
   }
-  std::uint64_t mantissa = 0;
   int digits = 0;
-  int fraction_digits = 0;
   for (; i < length && text[i] >= '0' && text[i] <= '9'; ++i, ++digits) {
-    mantissa = mantissa * 10U + static_cast<std::uint64_t>(text[i] - '0');
-  }
-  if (i < length && text[i] == '.') {
-    for (++i; i < length && text[i] >= '0' && text[i] <= '9'; ++i, ++digits, ++fraction_digits) {
-      mantissa = mantissa * 10U + static_cast<std::uint64_t>(text[i] - '0');
+    if (digits < 3) {
+      exponent = exponent * 10 + (text[i] - '0');
     }
   }
-  constexpr int kMaxDigits = 18;  // still exact in 64 bits
-  if (digits == 0 || digits > kMaxDigits) {
-    return false;
-  }
-  int exponent = 0;
-  if (i < length && (text[i] == 'e' || text[i] == 'E')) {
-    ++i;
-    bool exponent_negative = false;
-    if (i < length && (text[i] == '+' || text[i] == '-')) {
-      exponent_negative = text[i] == '-';
-      ++i;
-    }
-    int exponent_digits = 0;
-    for (; i < length && text[i] >= '0' && text[i] <= '9'; ++i, ++exponent_digits) {
-      if (exponent_digits < 3) {
-        exponent = exponent * 10 + (text[i] - '0');
-      }
-    }
-    if (exponent_digits == 0 || exponent_digits > 3) {
-      return false;
-    }
-    exponent = exponent_negative ? -exponent : exponent;
-  }
-  if (i != length) {
-    return false;
-  }
-  exponent -= fraction_digits;
-  if (mantissa == 0U) {
-    out = negative ? -0.0F : 0.0F;
-    return true;
-  }
-  // Range check on the decimal exponent before any arithmetic, so nothing overflows.
-  // The value is below 10^(digits + exponent); float reaches 3.4e38.
-  const int magnitude = exponent + digits;
-  if (magnitude > 38 || magnitude < -45) {
-    return false;
-  }
-  // One rounding where possible: powers of ten up to 1e10 are exact in float, so
-  // "0.0005" is 5 / 1e4, not 5 divided by ten four times (which lands below 5e-4).
+  exponent = negative ? -exponent : exponent;
+  return digits != 0 && digits <= 3;
+}
+
+// mantissa x 10^exponent with one rounding where possible: powers of ten up to 1e10 are
+// exact in float, so "0.0005" is 5 / 1e4, not 5 divided by ten four times (which lands
+// below 5e-4).
+float scaled(std::uint64_t mantissa, int exponent) {
   constexpr int kExactPowers = 10;
   float value = static_cast<float>(mantissa);
   while (exponent != 0) {
@@ -231,6 +224,39 @@ bool parse_float(const char* text, std::size_t length, float& out) {
     value = chunk > 0 ? value * power : value / power;
     exponent -= chunk;
   }
+  return value;
+}
+
+}  // namespace
+
+bool parse_float(const char* text, std::size_t length, float& out) {
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < length && (text[i] == '+' || text[i] == '-')) {
+    negative = text[i] == '-';
+    ++i;
+  }
+  const Mantissa m = parse_mantissa(text, length, i);
+  constexpr int kMaxDigits = 18;  // still exact in 64 bits
+  if (m.digits == 0 || m.digits > kMaxDigits) {
+    return false;
+  }
+  int exponent = 0;
+  if (!parse_exponent(text, length, i, exponent) || i != length) {
+    return false;
+  }
+  exponent -= m.fraction_digits;
+  if (m.value == 0U) {
+    out = negative ? -0.0F : 0.0F;
+    return true;
+  }
+  // Range check on the decimal exponent before any arithmetic, so nothing overflows.
+  // The value is below 10^(digits + exponent); float reaches 3.4e38.
+  const int magnitude = exponent + m.digits;
+  if (magnitude > 38 || magnitude < -45) {
+    return false;
+  }
+  const float value = scaled(m.value, exponent);
   if (!control::is_finite(value)) {
     return false;
   }

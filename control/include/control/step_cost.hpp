@@ -35,6 +35,52 @@ struct StepCostLinearisation {
 
 namespace detail {
 
+// The loop is time-invariant and starts from rest, and g_j acts on e(k - j), so the
+// sensitivity to g_j is the sensitivity to g_0 delayed by j samples: one recursion
+// gives all three. de[i] = de(k-i)/dg_0, ddv[i] = d dv(k-i)/dg_0; s_* are d/dg_0 of
+// the current and the input v at k-1 and k-2. Accumulated in a local object, not in
+// the result, so they can live in registers.
+template <Real Scalar>
+struct StepSensitivities {
+  Scalar s_current[2] = {};
+  Scalar s_input[2] = {};
+  Scalar de[3] = {};
+  Scalar ddv[3] = {};
+  Scalar gradient[3] = {};
+  Scalar normal[3][3] = {};
+
+  // One sample on: the error e_k and the input step dv_k of the response at k.
+  constexpr void advance(const TuningModel<Scalar>& m, const PidCoefficients<Scalar>& g,
+                         Scalar weight, Scalar e_k, Scalar dv_k) {
+    const Scalar di =
+        -m.a1 * s_current[0] - m.a2 * s_current[1] + m.b0 * s_input[0] + m.b1 * s_input[1];
+    de[2] = de[1];
+    de[1] = de[0];
+    de[0] = -di;
+    ddv[2] = ddv[1];
+    ddv[1] = ddv[0];
+    ddv[0] = e_k + g.p0 * de[0] + g.p1 * de[1] + g.p2 * de[2];
+    s_current[1] = s_current[0];
+    s_current[0] = di;
+    s_input[1] = s_input[0];
+    s_input[0] += ddv[0];
+    for (int a = 0; a < 3; ++a) {
+      gradient[a] += e_k * de[a] + weight * dv_k * ddv[a];
+      for (int b = a; b < 3; ++b) {  // upper triangle; mirrored in store()
+        normal[a][b] += de[a] * de[b] + weight * ddv[a] * ddv[b];
+      }
+    }
+  }
+  constexpr void store(StepCostLinearisation<Scalar>& out) const {
+    for (int a = 0; a < 3; ++a) {
+      out.gradient[a] = gradient[a];
+      for (int b = 0; b < 3; ++b) {
+        out.normal[a][b] = b >= a ? normal[a][b] : normal[b][a];
+      }
+    }
+  }
+};
+
 template <Real Scalar, bool kWithSensitivities>
 constexpr StepCostLinearisation<Scalar> simulate_step(const TuningModel<Scalar>& m,
                                                       const PidCoefficients<Scalar>& g,
@@ -44,18 +90,8 @@ constexpr StepCostLinearisation<Scalar> simulate_step(const TuningModel<Scalar>&
   Scalar current[2] = {};
   Scalar input[2] = {};
   Scalar error[2] = {};
-  // The loop is time-invariant and starts from rest, and g_j acts on e(k - j), so the
-  // sensitivity to g_j is the sensitivity to g_0 delayed by j samples: one recursion
-  // gives all three. de[i] = de(k-i)/dg_0, ddv[i] = d dv(k-i)/dg_0; s_* are d/dg_0 of
-  // the current and the input v at k-1 and k-2.
-  Scalar s_current[2] = {};
-  Scalar s_input[2] = {};
-  Scalar de[3] = {};
-  Scalar ddv[3] = {};
-  // Accumulated in locals, not in `out`, so they can live in registers.
+  StepSensitivities<Scalar> sensitivities;
   Scalar cost = Scalar{0};
-  Scalar gradient[3] = {};
-  Scalar normal[3][3] = {};
   for (int k = 0; k <= horizon; ++k) {
     const Scalar i_k = -m.a1 * current[0] - m.a2 * current[1] + m.b0 * input[0] + m.b1 * input[1];
     if (!(abs(i_k) < kDivergedResponse<Scalar>)) {
@@ -67,24 +103,7 @@ constexpr StepCostLinearisation<Scalar> simulate_step(const TuningModel<Scalar>&
     const Scalar dv_k = g.p0 * e_k + g.p1 * error[0] + g.p2 * error[1];
     cost += e_k * e_k + weight * dv_k * dv_k;
     if constexpr (kWithSensitivities) {
-      const Scalar di =
-          -m.a1 * s_current[0] - m.a2 * s_current[1] + m.b0 * s_input[0] + m.b1 * s_input[1];
-      de[2] = de[1];
-      de[1] = de[0];
-      de[0] = -di;
-      ddv[2] = ddv[1];
-      ddv[1] = ddv[0];
-      ddv[0] = e_k + g.p0 * de[0] + g.p1 * de[1] + g.p2 * de[2];
-      s_current[1] = s_current[0];
-      s_current[0] = di;
-      s_input[1] = s_input[0];
-      s_input[0] += ddv[0];
-      for (int a = 0; a < 3; ++a) {
-        gradient[a] += e_k * de[a] + weight * dv_k * ddv[a];
-        for (int b = a; b < 3; ++b) {  // upper triangle; mirrored at the end
-          normal[a][b] += de[a] * de[b] + weight * ddv[a] * ddv[b];
-        }
-      }
+      sensitivities.advance(m, g, weight, e_k, dv_k);
     }
     current[1] = current[0];
     current[0] = i_k;
@@ -95,12 +114,7 @@ constexpr StepCostLinearisation<Scalar> simulate_step(const TuningModel<Scalar>&
   }
   out.cost = cost;
   if constexpr (kWithSensitivities) {
-    for (int a = 0; a < 3; ++a) {
-      out.gradient[a] = gradient[a];
-      for (int b = 0; b < 3; ++b) {
-        out.normal[a][b] = b >= a ? normal[a][b] : normal[b][a];
-      }
-    }
+    sensitivities.store(out);
   }
   return out;
 }

@@ -100,6 +100,8 @@ class CarriageCycle {
  private:
   void enter(CycleState s);
   bool moving_state() const;
+  bool command_any_time(CycleCommand c);
+  CommandResult command_from_state(CycleCommand c);
   void react_to_faults(const CycleInputs& in, CycleOutputs& out);
   void resolve_takeover(const CycleInputs& in, bool still, float standstill_rpm);
   void step_approach(const CycleInputs& in, const Config& c, CycleOutputs& out);

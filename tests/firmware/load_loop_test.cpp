@@ -1,0 +1,132 @@
+// The 40 ms context's parts alone (firmware/load_loop.hpp): the entry guard and the cut's
+// feed (FeedControl), and the board statistics (BoardTracker). Numbers in, numbers out.
+#include "firmware/load_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include "firmware/derived_config.hpp"
+
+namespace {
+
+using firmware::BoardRecord;
+using firmware::BoardTracker;
+using firmware::Config;
+using firmware::CycleState;
+using firmware::FeedControl;
+using firmware::LoadSample;
+using firmware::TickWindow;
+
+const Config kConfig{};
+
+control::SelfTuner<float> tuner() {
+  control::SelfTuner<float> t;
+  EXPECT_EQ(t.configure(firmware::tuner_config(kConfig)), control::TunerError::none);
+  return t;
+}
+
+TickWindow window(CycleState state, float reference_rpm, bool cutting = true) {
+  TickWindow w{};
+  w.state = state;
+  w.speed_reference_rpm = reference_rpm;
+  w.cutting = cutting;
+  return w;
+}
+
+TEST(FeedControl, OutsideTheCutTheFeedIsTheCarriagesReference) {
+  FeedControl f;
+  auto t = tuner();
+  f.step(window(CycleState::approach, 300.0F, false),
+         {CycleState::approach, CycleState::idle, 0.0F, 300.0F}, kConfig, t);
+  EXPECT_FLOAT_EQ(f.feed_rpm(), 300.0F);
+}
+
+TEST(FeedControl, TheEntryGuardHoldsTheEntryFeedUnlessItOverloads) {
+  FeedControl f;
+  auto t = tuner();
+  const float entry = firmware::entry_rpm(kConfig);
+  f.step(window(CycleState::entry, entry), {CycleState::entry, CycleState::approach, 5.0F, entry},
+         kConfig, t);
+  EXPECT_FLOAT_EQ(f.feed_rpm(), entry);
+  // Twice the setpoint at the face: the feed in proportion, before any estimate.
+  f.step(window(CycleState::entry, entry),
+         {CycleState::entry, CycleState::entry, 2.0F * kConfig.current_setpoint_a, entry}, kConfig,
+         t);
+  EXPECT_FLOAT_EQ(f.feed_rpm(), entry / 2.0F);
+  // Never below the creep feed.
+  f.step(window(CycleState::entry, entry),
+         {CycleState::entry, CycleState::entry, 100.0F * kConfig.current_setpoint_a, entry},
+         kConfig, t);
+  EXPECT_FLOAT_EQ(f.feed_rpm(),
+                  firmware::rpm_from_m_min(kConfig.creep_feed_m_min, kConfig.feed_per_rpm_m_s));
+}
+
+TEST(FeedControl, TheCutStartsBumplesslyFromTheCarriagesFeed) {
+  FeedControl f;
+  auto t = tuner();
+  const float entry = firmware::entry_rpm(kConfig);
+  for (int i = 0; i < 12; ++i) {
+    f.step(window(CycleState::entry, entry),
+           {CycleState::entry, i == 0 ? CycleState::approach : CycleState::entry, 4.0F, entry},
+           kConfig, t);
+  }
+  // At the setpoint exactly, the first step of the PID keeps the feed it took over.
+  f.step(window(CycleState::cut, entry),
+         {CycleState::cut, CycleState::entry, kConfig.current_setpoint_a, entry}, kConfig, t);
+  EXPECT_NEAR(f.feed_rpm(), entry, 1e-3F);
+  // Under the setpoint the feed rises, at most at its rise rate.
+  f.step(window(CycleState::cut, entry), {CycleState::cut, CycleState::cut, 5.0F, entry}, kConfig,
+         t);
+  EXPECT_GT(f.feed_rpm(), entry);
+  EXPECT_LE(f.feed_rpm() - entry, firmware::feed_limits(kConfig).max_rise + 1e-3F);
+}
+
+TEST(FeedControl, AMonitoredCutHoldsTheMonitorFeed) {
+  Config c = kConfig;
+  c.monitor_only = true;
+  FeedControl f;
+  auto t = tuner();
+  f.step(window(CycleState::cut, 100.0F), {CycleState::cut, CycleState::entry, 2.0F, 100.0F}, c, t);
+  EXPECT_FLOAT_EQ(f.feed_rpm(), firmware::rpm_from_m_min(c.monitor_feed_m_min, c.feed_per_rpm_m_s));
+}
+
+TEST(BoardTracker, SendsOneRecordPerBoardWithItsMeans) {
+  BoardTracker b;
+  BoardRecord r{};
+  const float k1 = kConfig.feed_per_rpm_m_s;
+  const float feeds_rpm[] = {200.0F, 400.0F};
+  const float currents_a[] = {10.0F, 20.0F};
+  for (int i = 0; i < 2; ++i) {
+    TickWindow w = window(CycleState::cut, feeds_rpm[i]);
+    ASSERT_FALSE(b.track(w, {CycleState::cut, CycleState::cut, currents_a[i], 0.0F}, kConfig,
+                         0.01F * static_cast<float>(i + 1), r));
+  }
+  TickWindow end = window(CycleState::tail_stop, 0.0F, false);
+  end.boards = 3;
+  end.last_board_length_m = 2.5F;
+  ASSERT_TRUE(b.track(end, {CycleState::tail_stop, CycleState::cut, 0.0F, 0.0F}, kConfig, 0.0F, r));
+  EXPECT_EQ(r.number, 3U);
+  EXPECT_FLOAT_EQ(r.length_m, 2.5F);
+  EXPECT_FLOAT_EQ(r.cut_time_s, 0.08F) << "two 40 ms windows";
+  EXPECT_FLOAT_EQ(r.mean_feed_m_min, firmware::m_min_from_rpm(300.0F, k1));
+  EXPECT_FLOAT_EQ(r.min_feed_m_min, firmware::m_min_from_rpm(200.0F, k1));
+  EXPECT_FLOAT_EQ(r.peak_current_a, 20.0F);
+  EXPECT_FLOAT_EQ(r.mean_current_a, 15.0F);
+  EXPECT_FLOAT_EQ(r.max_kj_a_per_rpm, 0.02F);
+  EXPECT_FALSE(
+      b.track(end, {CycleState::tail_stop, CycleState::tail_stop, 0.0F, 0.0F}, kConfig, 0.0F, r))
+      << "once";
+}
+
+TEST(BoardTracker, AnInterruptedCutSendsNothing) {
+  BoardTracker b;
+  BoardRecord r{};
+  b.track(window(CycleState::cut, 300.0F), {CycleState::cut, CycleState::cut, 10.0F, 0.0F}, kConfig,
+          0.01F, r);
+  EXPECT_FALSE(b.track(window(CycleState::stopping, 0.0F, false),
+                       {CycleState::stopping, CycleState::cut, 0.0F, 0.0F}, kConfig, 0.0F, r));
+  EXPECT_FALSE(b.track(window(CycleState::tail_stop, 0.0F, false),
+                       {CycleState::tail_stop, CycleState::cut, 0.0F, 0.0F}, kConfig, 0.0F, r))
+      << "the windows of the stopped cut are forgotten";
+}
+
+}  // namespace
