@@ -243,9 +243,9 @@ void CarriageCycle::step_cut(const CycleInputs& in, const Config& c, CycleOutput
 
 // Ended by the tail sensor, the stop follows a braking profile to stop_at_m_ and creeps
 // the last of it, so the board is sawn through whatever the speed loop's lag and the
-// feed were: a stop planned once at the trigger fell 2.6 cm short of its point (6 mm short of
-// the exit) at 35 m/min.
-// Ended by the current alone, the exit is not known and it stops at once.
+// feed were: a stop planned once, at the trigger, falls short by that lag, and can leave
+// the board uncut (docs/firmware.md). Ended by the current alone, the exit is not known
+// and it stops at once.
 void CarriageCycle::step_tail_stop(const CycleInputs& in, const Config& c, bool still,
                                    CycleOutputs& out) {
   const float k1 = c.feed_per_rpm_m_s;

@@ -1,6 +1,6 @@
 // The 5 ms tick. Runs at the highest priority. Its parts are functions for the reader
-// and one for the CPU: each is inlined into tick(), where a call cost some 10
-// instructions a tick (docs/performance.md).
+// and one for the CPU: each is inlined into tick(), which runs within an instruction
+// budget (docs/performance.md).
 #include "firmware/speed_loop.hpp"
 
 #include "firmware/timing.hpp"

@@ -68,8 +68,9 @@ TEST_P(TuningModelAgainstMatrixExponential, MatchesInFloat) {
   expect_relative(static_cast<double>(m.b1), want.b1, 2e-5, "b1", tn);
 }
 
-// 20, 50 and 80 ms as in the digest, a fast and a slow one, and T_N equal to T_j and
-// within a part in 10^7 of it, where the paper's closed form divides 0 by 0.
+// 20, 50 and 80 ms as in docs/paper.md (departure 2), a fast and a slow one, and T_N
+// equal to T_j and within a part in 10^7 of it, where the paper's closed form divides 0
+// by 0.
 INSTANTIATE_TEST_SUITE_P(SpeedLoopTimeConstants, TuningModelAgainstMatrixExponential,
                          testing::Values(0.005, 0.02, 0.05, 0.08, 0.15, 0.15 * (1.0 + 1e-7), 0.4));
 

@@ -1,4 +1,4 @@
-// The load law of ../shared/scenarios/README.md along the log.
+// The load law of tools/scenarios/README.md along the log.
 #include "plant_sim/log_profile.hpp"
 
 #include <gtest/gtest.h>

@@ -55,8 +55,8 @@ class IncrementalPid {
   // with the present error so that the first step carries integral action only.
   constexpr void switch_in(Scalar output, Scalar error) {
     output_ = is_finite(output) ? clamp(output, limits_.minimum, limits_.maximum) : limits_.minimum;
-    // The history must be in the step's domain too: an error of 1e37 kept here made the
-    // next step's products overflow to inf - inf (found by tests/fuzz/fuzz_load_pipeline).
+    // The history must be in the step's domain too: an absurd error kept here would make
+    // the next step's products overflow to inf - inf.
     const Scalar e = in_domain(error) ? error : Scalar{0};
     error_[0] = e;
     error_[1] = e;

@@ -6,9 +6,10 @@
 // table. The 40 ms checks of identification, tuning, the operator link and the loops'
 // deadlines are slow_causes() and LoadDeadlines. docs/firmware.md prints the table.
 //
-// Defined in this header, so the 5 ms tick inlines its checks: as a separate unit the
-// calls cost that tick some 50 instructions on average (docs/performance.md). One file,
-// so that coverage and the mutation check (docs/reliability.md) can hold it to 100 %.
+// Defined in this header, so the 5 ms tick inlines its checks: calls into a separate unit
+// cost that tick's budget more than the checks themselves (docs/performance.md). One
+// file, so that coverage and the mutation check (docs/reliability.md) can hold it to
+// 100 %.
 #pragma once
 
 #include <cstddef>
@@ -184,8 +185,8 @@ class FastSupervisor {
     std::uint32_t raised = 0;
     std::uint32_t present = 0;
     // Unrolled, the table folds into straight code: each check's condition, policy and
-    // fault are constants where it is evaluated (the loop cost the 5 ms tick 240
-    // instructions a tick; docs/performance.md).
+    // fault are constants where it is evaluated. As a loop it would cost the tick more
+    // than its budget allows (docs/performance.md).
 #pragma GCC unroll 32
     for (std::size_t i = 0; i < kFastCheckCount; ++i) {
       const FastCheck& check = kFastChecks[i];

@@ -211,8 +211,8 @@ ScenarioLoad parse_scenario(std::string_view json_text) {
   try {
     root = json::parse(json_text);
   } catch (const json::exception& e) {
-    // parse_error, and out_of_range for a number beyond a double (4e999): found by
-    // tests/fuzz/fuzz_scenario.cpp.
+    // parse_error, and out_of_range for a number beyond a double (4e999), which is
+    // valid JSON.
     return {std::nullopt, std::string("not valid JSON: ") + e.what()};
   }
   try {

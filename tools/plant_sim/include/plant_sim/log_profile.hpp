@@ -1,4 +1,4 @@
-// The load law of ../shared/scenarios/README.md along one log:
+// The load law of tools/scenarios/README.md along one log:
 //   D(x) = entry + (exit - entry) x / L,  H(x) = hardness * profile(x) * knot factors,
 //   K_j(x) = kappa H(x) D(x)  [A/rpm],  and K_j = 0 outside [0, L].
 #pragma once

@@ -1,5 +1,5 @@
 // A bench scenario: one log through the saw, in the JSON format of
-// ../shared/scenarios/README.md (copies and more in tools/scenarios/).
+// tools/scenarios/README.md.
 #pragma once
 
 #include <cstdint>
