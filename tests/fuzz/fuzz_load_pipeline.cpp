@@ -31,6 +31,7 @@
 namespace {
 
 using firmware::Config;
+using firmware::CycleState;
 using firmware::rpm_from_m_min;
 using saw::fuzz::require;
 using Estimator = identification::KjEstimator<float>;
@@ -101,98 +102,139 @@ void check_estimate(const Estimator& e, float before, const identification::Load
   }
 }
 
+// One input's pipeline, built fresh so that no state passes from one input to the next.
+// The members are declared in the order the firmware builds them, which is the order
+// they are initialised in.
+struct Pipeline {
+  explicit Pipeline(const Config& config)
+      : c(config),
+        estimator(estimator_config(c)),
+        tuner(configured_tuner()),
+        limits(feed_limits(c)),
+        pid(limits),
+        k1(c.feed_per_rpm_m_s),
+        setpoint_a(c.current_setpoint_a * c.feed_override_percent / 100.0F),
+        entry_rpm(rpm_from_m_min(control::min(c.entry_feed_m_min, 8.0F), k1)),
+        creep_rpm(rpm_from_m_min(c.creep_feed_m_min, k1)) {
+    require(limits.minimum >= 0.0F && limits.maximum <= rpm_from_m_min(c.max_cut_feed_m_min, k1),
+            "the feed limits lie within 0 .. the maximum cut feed");
+  }
+
+  Config c;
+  Estimator estimator;
+  control::SelfTuner<float> tuner;
+  control::OutputLimits<float> limits;
+  control::IncrementalPid<float> pid;
+  control::PidCoefficients<float> coefficients{0.0F, 0.0F, 0.0F};
+  CycleState previous = CycleState::idle;
+  float k1;
+  float setpoint_a;
+  float entry_rpm;
+  float creep_rpm;
+};
+
+struct Window {
+  CycleState state;
+  identification::LoadSample<float> sample;
+  identification::Excitation excitation;
+};
+
+constexpr std::size_t kWindowBytes = 9;
+
+Window window_at(const std::uint8_t* p) {
+  const unsigned flags = p[0];
+  constexpr CycleState kStates[] = {CycleState::entry, CycleState::cut, CycleState::cut,
+                                    CycleState::approach};
+  return Window{kStates[flags & 3U],
+                {value_of(p + 1, (flags & 16U) != 0U), value_of(p + 5, (flags & 32U) != 0U)},
+                {(flags & 4U) != 0U, (flags & 8U) != 0U}};
+}
+
+void retune(Pipeline& p) {
+  const float kj = p.estimator.kj_a_per_rpm();
+  const control::PidCoefficients<float> last = p.coefficients;
+  const auto tuned = p.tuner.tune(kj);
+  p.coefficients = tuned.coefficients;
+  require(p.coefficients.finite(), "the PID coefficients are finite");
+  if (tuned.status == control::TuneStatus::ok ||
+      tuned.status == control::TuneStatus::extrapolated) {
+    // Poles inside the tuner's radius, with room for the rescaling's rounding.
+    const auto normalised = p.coefficients.scaled(p.tuner.config().speed_loop_gain * kj);
+    require(control::closed_loop_stable(p.tuner.model(), normalised,
+                                        p.tuner.config().max_pole_radius + 0.005F),
+            "fresh PID coefficients keep the identified closed loop stable");
+  } else {
+    require(same(p.coefficients, last), "a tuner fallback is the last good set, exactly");
+  }
+}
+
+void run_cut(Pipeline& p, float speed_reference_rpm, float error_a) {
+  if (p.previous != CycleState::cut) {
+    p.pid.set_limits(p.limits);
+    p.pid.switch_in(speed_reference_rpm, error_a);
+  }
+  retune(p);
+  const float held = p.pid.output();
+  float feed = 0.0F;
+  if (p.c.monitor_only) {
+    feed = control::min(rpm_from_m_min(p.c.monitor_feed_m_min, p.k1), p.pid.limits().maximum);
+    p.pid.switch_in(feed, error_a);
+  } else {
+    feed = p.pid.step(error_a, p.coefficients);
+    if (!std::isfinite(error_a)) {
+      require(feed == held && p.pid.status() == control::PidStepStatus::held,
+              "a non-finite error holds the feed");
+    }
+    const float slack = 1e-4F * p.limits.maximum;
+    require(feed - held <= p.limits.max_rise + slack && held - feed <= p.limits.max_fall + slack,
+            "the feed rises and falls no faster than its limits");
+  }
+  require(std::isfinite(feed) && feed >= p.limits.minimum && feed <= p.limits.maximum,
+          "the cut's feed is finite and within the feed limits");
+}
+
+void run_entry(const Pipeline& p, const identification::LoadSample<float>& sample) {
+  float guard = p.entry_rpm;
+  if (sample.load_current_a > p.setpoint_a) {
+    guard = p.entry_rpm * p.setpoint_a / sample.load_current_a;
+    const float kj = p.estimator.kj_a_per_rpm();
+    if (p.estimator.health().phase == identification::EstimatorPhase::tracking && kj > 0.0F) {
+      guard = control::min(guard, p.setpoint_a / kj);
+    }
+  }
+  const float feed = control::max(p.creep_rpm, guard);
+  require(std::isfinite(feed) && feed >= p.creep_rpm && feed <= p.entry_rpm,
+          "the entry feed is finite, between the creep and the entry feed");
+}
+
+// run_identification_and_control(), step for step.
+void run_tick(Pipeline& p, const Window& w) {
+  const float speed_reference_rpm = w.sample.speed_rpm;  // what the 5 ms loop last commanded
+  if (w.state == CycleState::entry && p.previous != CycleState::entry) {
+    p.estimator = Estimator(estimator_config(p.c));
+  }
+  if (w.state == CycleState::entry || w.state == CycleState::cut) {
+    const float before = p.estimator.kj_a_per_rpm();
+    check_estimate(p.estimator, before, w.sample, p.estimator.update(w.sample, w.excitation));
+  }
+  const float error_a = p.setpoint_a - w.sample.load_current_a;
+  if (w.state == CycleState::cut) {
+    run_cut(p, speed_reference_rpm, error_a);
+  } else if (w.state == CycleState::entry) {
+    run_entry(p, w.sample);
+  }
+  p.previous = w.state;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using firmware::CycleState;
   if (size == 0) {
     return 0;
   }
-  const Config c = config_from(data[0]);
-  Estimator estimator(estimator_config(c));
-  control::SelfTuner<float> tuner = configured_tuner();
-  const control::OutputLimits<float> limits = feed_limits(c);
-  control::IncrementalPid<float> pid(limits);
-  control::PidCoefficients<float> coefficients{0.0F, 0.0F, 0.0F};
-  CycleState previous = CycleState::idle;
-  const float k1 = c.feed_per_rpm_m_s;
-  const float setpoint = c.current_setpoint_a * c.feed_override_percent / 100.0F;
-  const float entry_rpm = rpm_from_m_min(control::min(c.entry_feed_m_min, 8.0F), k1);
-  const float creep_rpm = rpm_from_m_min(c.creep_feed_m_min, k1);
-  require(limits.minimum >= 0.0F && limits.maximum <= rpm_from_m_min(c.max_cut_feed_m_min, k1),
-          "the feed limits lie within 0 .. the maximum cut feed");
-
-  constexpr std::size_t kWindowBytes = 9;
+  Pipeline pipeline(config_from(data[0]));
   for (std::size_t at = 1; at + kWindowBytes <= size; at += kWindowBytes) {
-    const unsigned flags = data[at];
-    constexpr CycleState kStates[] = {CycleState::entry, CycleState::cut, CycleState::cut,
-                                      CycleState::approach};
-    const CycleState s = kStates[flags & 3U];
-    const identification::LoadSample<float> sample{value_of(data + at + 1, (flags & 16U) != 0U),
-                                                   value_of(data + at + 5, (flags & 32U) != 0U)};
-    const identification::Excitation excitation{(flags & 4U) != 0U, (flags & 8U) != 0U};
-    const float speed_reference = sample.speed_rpm;  // what the 5 ms loop last commanded
-    float feed = 0.0F;
-
-    // run_identification_and_control(), step for step.
-    if (s == CycleState::entry && previous != CycleState::entry) {
-      estimator = Estimator(estimator_config(c));
-    }
-    if (s == CycleState::entry || s == CycleState::cut) {
-      const float before = estimator.kj_a_per_rpm();
-      check_estimate(estimator, before, sample, estimator.update(sample, excitation));
-    }
-    const float error = setpoint - sample.load_current_a;
-    if (s == CycleState::cut) {
-      if (previous != CycleState::cut) {
-        pid.set_limits(limits);
-        pid.switch_in(speed_reference, error);
-      }
-      const float kj = estimator.kj_a_per_rpm();
-      const control::PidCoefficients<float> last = coefficients;
-      const auto tuned = tuner.tune(kj);
-      coefficients = tuned.coefficients;
-      require(coefficients.finite(), "the PID coefficients are finite");
-      if (tuned.status == control::TuneStatus::ok ||
-          tuned.status == control::TuneStatus::extrapolated) {
-        // Poles inside the tuner's radius, with room for the rescaling's rounding.
-        const auto normalised = coefficients.scaled(tuner.config().speed_loop_gain * kj);
-        require(control::closed_loop_stable(tuner.model(), normalised,
-                                            tuner.config().max_pole_radius + 0.005F),
-                "fresh PID coefficients keep the identified closed loop stable");
-      } else {
-        require(same(coefficients, last), "a tuner fallback is the last good set, exactly");
-      }
-      const float held = pid.output();
-      if (c.monitor_only) {
-        feed = control::min(rpm_from_m_min(c.monitor_feed_m_min, k1), pid.limits().maximum);
-        pid.switch_in(feed, error);
-      } else {
-        feed = pid.step(error, coefficients);
-        if (!std::isfinite(error)) {
-          require(feed == held && pid.status() == control::PidStepStatus::held,
-                  "a non-finite error holds the feed");
-        }
-        const float slack = 1e-4F * limits.maximum;
-        require(feed - held <= limits.max_rise + slack && held - feed <= limits.max_fall + slack,
-                "the feed rises and falls no faster than its limits");
-      }
-      require(std::isfinite(feed) && feed >= limits.minimum && feed <= limits.maximum,
-              "the cut's feed is finite and within the feed limits");
-    } else if (s == CycleState::entry) {
-      float guard = entry_rpm;
-      if (sample.load_current_a > setpoint) {
-        guard = entry_rpm * setpoint / sample.load_current_a;
-        const float kj = estimator.kj_a_per_rpm();
-        if (estimator.health().phase == identification::EstimatorPhase::tracking && kj > 0.0F) {
-          guard = control::min(guard, setpoint / kj);
-        }
-      }
-      feed = control::max(creep_rpm, guard);
-      require(std::isfinite(feed) && feed >= creep_rpm && feed <= entry_rpm,
-              "the entry feed is finite, between the creep and the entry feed");
-    }
-    previous = s;
+    run_tick(pipeline, window_at(data + at));
   }
   return 0;
 }

@@ -220,6 +220,108 @@ class CutEndWatch {
   firmware::CycleState previous_ = firmware::CycleState::backup;
 };
 
+// Everything the firmware has said on the link so far.
+struct Listener {
+  void collect(rig::SimulatedSaw& saw) {
+    checker.take(saw.take_lines());
+    for (const std::string& t : saw.take_telemetry()) {
+      saw::fuzz::check_telemetry(t, last_telemetry_ms);
+    }
+  }
+
+  ReplyChecker checker;
+  std::int64_t last_telemetry_ms = -1;
+};
+
+// The bytes go out at the link's rate; a pause byte lets time pass instead, so an input
+// can take a cycle through the cut. A final LF ends an unterminated last line, so the
+// PING at the end stands on its own.
+class Typist {
+ public:
+  Typist(rig::SimulatedSaw& saw, Listener& listener) : saw_(saw), listener_(listener) {}
+
+  void type(const std::uint8_t* data, std::size_t size) {
+    for (std::size_t i = 0; i <= size; ++i) {
+      if (i < size && data[i] == kPause) {
+        pause();
+        continue;
+      }
+      const std::uint8_t byte = i < size ? data[i] : std::uint8_t{'\n'};
+      model_.feed(byte);
+      chunk_.push_back(byte);
+      if (chunk_.size() == kBytesPerMs || i == size) {
+        send();
+      }
+    }
+  }
+  const LineModel& model() const { return model_; }
+
+ private:
+  void send() {
+    std::size_t sent = 0;
+    while (sent < chunk_.size()) {
+      const auto from = chunk_.begin() + static_cast<std::ptrdiff_t>(sent);
+      const std::size_t taken = saw_.board().operator_link().inject({from, chunk_.end()});
+      sent += taken;
+      stalled_ms_ = taken == 0 ? stalled_ms_ + 1 : 0;
+      require(stalled_ms_ < kStallLimitMs, "the firmware keeps reading the link");
+      saw_.run_for_ms(1);
+      listener_.collect(saw_);
+    }
+    chunk_.clear();
+  }
+
+  // What was typed before the pause goes out first, as a terminal would have sent it.
+  void pause() {
+    send();
+    if (paused_ms_ < kMaxPausedMs) {
+      saw_.run_for_ms(kPauseMs);
+      paused_ms_ += kPauseMs;
+      listener_.collect(saw_);
+    }
+  }
+
+  rig::SimulatedSaw& saw_;
+  Listener& listener_;
+  LineModel model_;
+  std::vector<std::uint8_t> chunk_;
+  int stalled_ms_ = 0;
+  int paused_ms_ = 0;
+};
+
+// Every command answered (a cycle command within the 5 ms loop's 100 ms timeout), then a
+// while longer to see that nothing else comes.
+void await_replies(rig::SimulatedSaw& saw, Listener& listener, std::size_t wanted) {
+  const auto budget_ms = static_cast<std::size_t>(500) + 110 * wanted;
+  for (std::size_t ms = 0;
+       ms < budget_ms && (listener.checker.replies() < wanted || !listener.checker.listing_done());
+       ms += 5) {
+    saw.run_for_ms(5);
+    listener.collect(saw);
+  }
+  saw.run_for_ms(50);
+  listener.collect(saw);
+}
+
+void check_replies(const ReplyChecker& checker, const LineModel& model, std::uint32_t dropped) {
+  if (dropped == 0) {
+    checker.match(model.expected());
+  } else {
+    // A full transmit buffer drops whole lines (counted): none may go missing otherwise.
+    require(checker.replies() + dropped >= model.expected().size(),
+            "a reply missing is a reply dropped");
+  }
+}
+
+void check_left_healthy(rig::SimulatedSaw& saw) {
+  require(saw.command("PING") == "OK pong", "the link answers PING after any input");
+  require(firmware::validate(saw.firmware().staged_config()).error == firmware::ConfigError::none,
+          "the staged configuration always passes validation");
+  require(saw.board().watchdog().missed_services() == 0, "the watchdog is always serviced");
+  require((saw.latched_faults() & firmware::bit(firmware::Fault::loop_overrun)) == 0U,
+          "no input makes a loop miss its deadline");
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -231,78 +333,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     interlock.scan(saw.board().output_events());
     cut_end.step(saw);
   });
-  ReplyChecker checker;
-  std::int64_t last_telemetry_ms = -1;
-  const auto collect = [&] {
-    checker.take(saw.take_lines());
-    for (const std::string& t : saw.take_telemetry()) {
-      saw::fuzz::check_telemetry(t, last_telemetry_ms);
-    }
-  };
-  collect();
+  Listener listener;
+  listener.collect(saw);
   const std::uint32_t dropped_before = saw.firmware().telemetry_dropped();
 
-  // The bytes go out at the link's rate; a pause byte lets time pass instead, so an
-  // input can take a cycle through the cut. A final LF ends an unterminated last line,
-  // so the PING below stands on its own.
-  LineModel model;
-  std::vector<std::uint8_t> chunk;
-  int stalled_ms = 0;
-  const auto send = [&] {
-    std::size_t sent = 0;
-    while (sent < chunk.size()) {
-      const auto from = chunk.begin() + static_cast<std::ptrdiff_t>(sent);
-      const std::size_t taken = saw.board().operator_link().inject({from, chunk.end()});
-      sent += taken;
-      stalled_ms = taken == 0 ? stalled_ms + 1 : 0;
-      require(stalled_ms < kStallLimitMs, "the firmware keeps reading the link");
-      saw.run_for_ms(1);
-      collect();
-    }
-    chunk.clear();
-  };
-  int paused_ms = 0;
-  for (std::size_t i = 0; i <= size; ++i) {
-    if (i < size && data[i] == kPause) {
-      send();
-      if (paused_ms < kMaxPausedMs) {
-        saw.run_for_ms(kPauseMs);
-        paused_ms += kPauseMs;
-        collect();
-      }
-      continue;
-    }
-    const std::uint8_t byte = i < size ? data[i] : std::uint8_t{'\n'};
-    model.feed(byte);
-    chunk.push_back(byte);
-    if (chunk.size() == kBytesPerMs || i == size) {
-      send();
-    }
-  }
-  // Every command answered (a cycle command within the 5 ms loop's 100 ms timeout), then
-  // a while longer to see that nothing else comes.
-  const auto wanted = model.expected().size();
-  const auto budget_ms = static_cast<std::size_t>(500) + 110 * wanted;
-  for (std::size_t ms = 0;
-       ms < budget_ms && (checker.replies() < wanted || !checker.listing_done()); ms += 5) {
-    saw.run_for_ms(5);
-    collect();
-  }
-  saw.run_for_ms(50);
-  collect();
-  const std::uint32_t dropped = saw.firmware().telemetry_dropped() - dropped_before;
-  if (dropped == 0) {
-    checker.match(model.expected());
-  } else {
-    // A full transmit buffer drops whole lines (counted): none may go missing otherwise.
-    require(checker.replies() + dropped >= wanted, "a reply missing is a reply dropped");
-  }
-
-  require(saw.command("PING") == "OK pong", "the link answers PING after any input");
-  require(firmware::validate(saw.firmware().staged_config()).error == firmware::ConfigError::none,
-          "the staged configuration always passes validation");
-  require(saw.board().watchdog().missed_services() == 0, "the watchdog is always serviced");
-  require((saw.latched_faults() & firmware::bit(firmware::Fault::loop_overrun)) == 0U,
-          "no input makes a loop miss its deadline");
+  Typist typist(saw, listener);
+  typist.type(data, size);
+  await_replies(saw, listener, typist.model().expected().size());
+  check_replies(listener.checker, typist.model(),
+                saw.firmware().telemetry_dropped() - dropped_before);
+  check_left_healthy(saw);
   return 0;
 }

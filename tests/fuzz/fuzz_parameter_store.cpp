@@ -206,6 +206,70 @@ bool sector_unchanged(const std::vector<std::uint8_t>& before,
   return true;
 }
 
+// What the documented layout says the load must find.
+void check_against_layout(const std::vector<std::uint8_t>& image, std::size_t sector,
+                          const firmware::LoadResult& loaded) {
+  const StoreOutcome o = loaded.outcome;
+  const std::optional<Copy> a = reference_copy(image, 0);
+  const std::optional<Copy> b = reference_copy(image, sector);
+  const auto newer = [](std::uint32_t x, std::uint32_t y) {
+    return static_cast<std::int32_t>(x - y) > 0;
+  };
+  if (!a && !b) {
+    const bool blank = erased(image, 0) && erased(image, sector);
+    require(o == (blank ? StoreOutcome::empty : StoreOutcome::corrupt),
+            "no valid copy: empty when both record areas are erased, corrupt otherwise");
+    require(same(loaded.config, Config{}) && loaded.sequence == 0,
+            "without a valid copy the firmware boots on exactly the defaults");
+    return;
+  }
+  require(o == StoreOutcome::loaded, "a valid copy is loaded");
+  const bool a_wins = a && (!b || !newer(b->sequence, a->sequence));
+  const bool b_wins = b && (!a || !newer(a->sequence, b->sequence));
+  const bool from_a = a_wins && same(loaded.config, a->config) && loaded.sequence == a->sequence;
+  const bool from_b = b_wins && same(loaded.config, b->config) && loaded.sequence == b->sequence;
+  require(from_a || from_b, "the load takes the newest valid copy, bit for bit");
+  require(firmware::validate(loaded.config).error == firmware::ConfigError::none,
+          "a loaded configuration passes the firmware's validation");
+  for (const firmware::ParameterInfo& p : firmware::kParameters) {
+    require(std::isfinite(p.field.get(loaded.config)), "a loaded parameter is finite");
+  }
+}
+
+// The save goes to the other sector, so the copy in use survives a failed one.
+void check_save_spares_copy(ImageStore& store, ParameterStorage& storage, std::size_t sector,
+                            const firmware::LoadResult& loaded) {
+  const std::vector<std::uint8_t> before = store.image();
+  require(storage.save(loaded.config) == StoreOutcome::saved, "a save to a sound store succeeds");
+  if (loaded.outcome == StoreOutcome::loaded) {
+    require(sector_unchanged(before, store.image(), base_of(before, sector, loaded), sector),
+            "a save never touches the sector of the copy in use");
+  }
+}
+
+// A save cut short at a byte the input chooses, of the erase and both programs.
+void check_cut_save(const std::uint8_t* data, std::size_t size, ImageStore& store,
+                    ParameterStorage& reader, std::size_t sector,
+                    const firmware::LoadResult& back) {
+  Config next = back.config;
+  next.current_setpoint_a = next.current_setpoint_a == 15.0F ? 16.0F : 15.0F;
+  const std::size_t total = sector + kRecordBytes;
+  const std::size_t cut = firmware::crc32(data, size, 0) % (total + 1);
+  const std::vector<std::uint8_t> saved_image = store.image();
+  store.cut_power_after(cut);
+  const StoreOutcome cut_save = reader.save(next);
+  store.restore_power();
+  require(cut_save == (cut < total ? StoreOutcome::write_failed : StoreOutcome::saved),
+          "a save fails exactly when its power is cut");
+  require(sector_unchanged(saved_image, store.image(), base_of(saved_image, sector, back), sector),
+          "a cut save leaves the previous copy's sector as it was");
+  ParameterStorage after(store);
+  const firmware::LoadResult survived = after.load();
+  require(survived.outcome == StoreOutcome::loaded, "a power cut never loses the previous copy");
+  require(same(survived.config, cut < total ? back.config : next),
+          "after a power cut the store holds the old copy or the new one, never a mixture");
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -224,63 +288,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(storage.save(Config{}) == StoreOutcome::unavailable, "nor can it be saved to");
     return 0;
   }
+  check_against_layout(store.image(), sector, loaded);
 
-  // What the documented layout says the load must find.
-  const std::optional<Copy> a = reference_copy(store.image(), 0);
-  const std::optional<Copy> b = reference_copy(store.image(), sector);
-  const auto newer = [](std::uint32_t x, std::uint32_t y) {
-    return static_cast<std::int32_t>(x - y) > 0;
-  };
-  if (!a && !b) {
-    const bool blank = erased(store.image(), 0) && erased(store.image(), sector);
-    require(o == (blank ? StoreOutcome::empty : StoreOutcome::corrupt),
-            "no valid copy: empty when both record areas are erased, corrupt otherwise");
-    require(same(loaded.config, Config{}) && loaded.sequence == 0,
-            "without a valid copy the firmware boots on exactly the defaults");
-  } else {
-    require(o == StoreOutcome::loaded, "a valid copy is loaded");
-    const bool a_wins = a && (!b || !newer(b->sequence, a->sequence));
-    const bool b_wins = b && (!a || !newer(a->sequence, b->sequence));
-    const bool from_a = a_wins && same(loaded.config, a->config) && loaded.sequence == a->sequence;
-    const bool from_b = b_wins && same(loaded.config, b->config) && loaded.sequence == b->sequence;
-    require(from_a || from_b, "the load takes the newest valid copy, bit for bit");
-    require(firmware::validate(loaded.config).error == firmware::ConfigError::none,
-            "a loaded configuration passes the firmware's validation");
-    for (const firmware::ParameterInfo& p : firmware::kParameters) {
-      require(std::isfinite(p.field.get(loaded.config)), "a loaded parameter is finite");
-    }
-  }
-
-  // Round trip: the save goes to the other sector and loads back as it was.
-  const std::vector<std::uint8_t> before = store.image();
-  require(storage.save(loaded.config) == StoreOutcome::saved, "a save to a sound store succeeds");
-  if (o == StoreOutcome::loaded) {
-    require(sector_unchanged(before, store.image(), base_of(before, sector, loaded), sector),
-            "a save never touches the sector of the copy in use");
-  }
+  // Round trip: the save loads back as it was.
+  check_save_spares_copy(store, storage, sector, loaded);
   ParameterStorage reader(store);
   const firmware::LoadResult back = reader.load();
   require(back.outcome == StoreOutcome::loaded && same(back.config, loaded.config),
           "a saved configuration loads back bit for bit");
   require(back.sequence == loaded.sequence + 1U, "each save is one sequence number on");
-
-  // A save cut short at a byte the input chooses, of the erase and both programs.
-  Config next = back.config;
-  next.current_setpoint_a = next.current_setpoint_a == 15.0F ? 16.0F : 15.0F;
-  const std::size_t total = sector + kRecordBytes;
-  const std::size_t cut = firmware::crc32(data, size, 0) % (total + 1);
-  const std::vector<std::uint8_t> saved_image = store.image();
-  store.cut_power_after(cut);
-  const StoreOutcome cut_save = reader.save(next);
-  store.restore_power();
-  require(cut_save == (cut < total ? StoreOutcome::write_failed : StoreOutcome::saved),
-          "a save fails exactly when its power is cut");
-  require(sector_unchanged(saved_image, store.image(), base_of(saved_image, sector, back), sector),
-          "a cut save leaves the previous copy's sector as it was");
-  ParameterStorage after(store);
-  const firmware::LoadResult survived = after.load();
-  require(survived.outcome == StoreOutcome::loaded, "a power cut never loses the previous copy");
-  require(same(survived.config, cut < total ? back.config : next),
-          "after a power cut the store holds the old copy or the new one, never a mixture");
+  check_cut_save(data, size, store, reader, sector, back);
   return 0;
 }

@@ -76,6 +76,26 @@ std::uint8_t clamp_link(std::uint8_t n) {
   return n > kLinkBytesPerTick ? static_cast<std::uint8_t>(kLinkBytesPerTick) : n;
 }
 
+// The header's sequence and the CRC trailer are the only fields read straight from the
+// receive buffer rather than through a Reader, so they need their own little-endian load.
+std::uint32_t load_u32(const std::uint8_t* bytes) {
+  std::uint32_t value = 0;
+  for (unsigned i = 0; i < 4U; ++i) {
+    value |= static_cast<std::uint32_t>(bytes[i]) << (8U * i);
+  }
+  return value;
+}
+
+// Only called once the CRC has matched, so the length byte can be trusted.
+void unpack(const std::uint8_t* buffer, Frame& frame) {
+  frame.type = static_cast<Type>(buffer[2]);
+  frame.length = buffer[3];
+  frame.sequence = load_u32(buffer + 4);
+  for (std::size_t i = 0; i < frame.length; ++i) {
+    frame.payload[i] = buffer[kHeaderBytes + i];
+  }
+}
+
 }  // namespace
 
 std::size_t encode(const Frame& frame, std::uint8_t* out) {
@@ -221,23 +241,12 @@ Decoder::Event Decoder::push(std::uint8_t byte) {
   }
   stage_ = Stage::start0;
   const std::size_t crc_at = expected_ - kCrcBytes;
-  std::uint32_t received = 0;
-  for (unsigned i = 0; i < 4U; ++i) {
-    received |= static_cast<std::uint32_t>(buffer_[crc_at + i]) << (8U * i);
-  }
+  const std::uint32_t received = load_u32(buffer_ + crc_at);
   if (firmware::crc32(buffer_ + 2, crc_at - 2) != received) {
     error_ = LinkError::bad_crc;
     return Event::error;
   }
-  frame_.type = static_cast<Type>(buffer_[2]);
-  frame_.length = buffer_[3];
-  frame_.sequence = 0;
-  for (unsigned i = 0; i < 4U; ++i) {
-    frame_.sequence |= static_cast<std::uint32_t>(buffer_[4 + i]) << (8U * i);
-  }
-  for (std::size_t i = 0; i < frame_.length; ++i) {
-    frame_.payload[i] = buffer_[kHeaderBytes + i];
-  }
+  unpack(buffer_, frame_);
   error_ = LinkError::none;
   return Event::frame;
 }

@@ -1,6 +1,8 @@
 #include "bench/cli.hpp"
 
 #include <charconv>
+#include <optional>
+#include <string>
 #include <string_view>
 
 namespace bench {
@@ -47,6 +49,102 @@ bool parse_controllers(const std::string& text, std::vector<Controller>& out, st
   }
 }
 
+bool takes_value(const std::string& a) {
+  return a == "--scenario" || a == "--controller" || a == "--out" || a == "--target" ||
+         a == "--set" || a == "--population" || a == "--seed" || a == "--threads" ||
+         a == "--image" || a == "--icount-shift";
+}
+
+// What the options said that Options does not keep but the checks after them need.
+struct Given {
+  std::string controllers;  // parsed only once every option is in
+  bool have_seed = false;
+};
+
+// Why option `a` refuses value `v`, if it does.
+std::optional<std::string> take_value(const std::string& a, const std::string& v, Options& o,
+                                      Given& given) {
+  if (a == "--scenario") {
+    o.scenario_path = v;
+  } else if (a == "--controller") {
+    given.controllers = v;
+  } else if (a == "--out") {
+    o.out_dir = v;
+  } else if (a == "--target") {
+    if (v != "host" && v != "qemu") {
+      return "unknown target '" + v + "' (host or qemu)";
+    }
+    o.target = v;
+  } else if (a == "--image") {
+    o.image = v;
+  } else if (a == "--icount-shift") {
+    if (!parse_unsigned(v, o.icount_shift) || o.icount_shift > 10) {
+      return "--icount-shift wants 0 to 10, got '" + v + "'";
+    }
+  } else if (a == "--set") {
+    const auto eq = v.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == v.size() ||
+        v.find_first_of(" \t") != std::string::npos) {
+      return "--set wants name=value, got '" + v + "'";
+    }
+    o.settings.push_back("SET " + v.substr(0, eq) + " " + v.substr(eq + 1));
+  } else if (a == "--population") {
+    if (!parse_unsigned(v, o.population) || o.population < 1) {
+      return "--population wants a whole number of logs, got '" + v + "'";
+    }
+    o.mode = Mode::population;
+  } else if (a == "--seed") {
+    if (!parse_unsigned(v, o.seed)) {
+      return "--seed wants a non-negative whole number, got '" + v + "'";
+    }
+    given.have_seed = true;
+  } else {  // --threads
+    if (!parse_unsigned(v, o.threads) || o.threads < 1 || o.threads > 64) {
+      return "--threads wants 1 to 64, got '" + v + "'";
+    }
+  }
+  return std::nullopt;
+}
+
+// Options that are each well-formed can still not make a run together.
+std::optional<std::string> check_together(Options& o, const Given& given) {
+  if (given.controllers.empty()) {
+    return "--controller is required";
+  }
+  std::string error;
+  if (!parse_controllers(given.controllers, o.controllers, error)) {
+    return error;
+  }
+  if (o.out_dir.empty()) {
+    return "--out is required";
+  }
+  if (o.mode == Mode::population) {
+    if (!o.scenario_path.empty()) {
+      return "--population draws its own logs; it takes no --scenario";
+    }
+    if (!given.have_seed) {
+      return "--population needs --seed, so that the logs can be drawn again";
+    }
+    if (o.target != "host") {
+      return "a population runs on the host target (--target qemu takes a --scenario)";
+    }
+  } else {
+    if (o.scenario_path.empty()) {
+      return "--scenario is required (or --population)";
+    }
+    if (o.controllers.size() != 1) {
+      return "a scenario run takes one controller";
+    }
+    if (given.have_seed) {
+      return "--seed is for --population; a scenario carries its own sensors.seed";
+    }
+  }
+  if (o.target != "qemu" && !o.image.empty()) {
+    return "--image is for --target qemu";
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 const char* usage_text() {
@@ -65,8 +163,7 @@ const char* usage_text() {
 
 ParsedCommandLine parse_command_line(const std::vector<std::string>& args) {
   Options o;
-  std::string controllers;
-  bool have_seed = false;
+  Given given;
   const auto refuse = [](std::string why) {
     return ParsedCommandLine{std::nullopt, std::move(why)};
   };
@@ -80,90 +177,19 @@ ParsedCommandLine parse_command_line(const std::vector<std::string>& args) {
       o.plot = false;
       continue;
     }
-    const bool takes_value = a == "--scenario" || a == "--controller" || a == "--out" ||
-                             a == "--target" || a == "--set" || a == "--population" ||
-                             a == "--seed" || a == "--threads" || a == "--image" ||
-                             a == "--icount-shift";
-    if (!takes_value) {
+    if (!takes_value(a)) {
       return refuse("unknown option '" + a + "'");
     }
     if (i + 1 >= args.size() || args[i + 1].empty()) {
       return refuse(a + " needs a value");
     }
     const std::string& v = args[++i];
-    if (a == "--scenario") {
-      o.scenario_path = v;
-    } else if (a == "--controller") {
-      controllers = v;
-    } else if (a == "--out") {
-      o.out_dir = v;
-    } else if (a == "--target") {
-      if (v != "host" && v != "qemu") {
-        return refuse("unknown target '" + v + "' (host or qemu)");
-      }
-      o.target = v;
-    } else if (a == "--image") {
-      o.image = v;
-    } else if (a == "--icount-shift") {
-      if (!parse_unsigned(v, o.icount_shift) || o.icount_shift > 10) {
-        return refuse("--icount-shift wants 0 to 10, got '" + v + "'");
-      }
-    } else if (a == "--set") {
-      const auto eq = v.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == v.size() ||
-          v.find_first_of(" \t") != std::string::npos) {
-        return refuse("--set wants name=value, got '" + v + "'");
-      }
-      o.settings.push_back("SET " + v.substr(0, eq) + " " + v.substr(eq + 1));
-    } else if (a == "--population") {
-      if (!parse_unsigned(v, o.population) || o.population < 1) {
-        return refuse("--population wants a whole number of logs, got '" + v + "'");
-      }
-      o.mode = Mode::population;
-    } else if (a == "--seed") {
-      if (!parse_unsigned(v, o.seed)) {
-        return refuse("--seed wants a non-negative whole number, got '" + v + "'");
-      }
-      have_seed = true;
-    } else {  // --threads
-      if (!parse_unsigned(v, o.threads) || o.threads < 1 || o.threads > 64) {
-        return refuse("--threads wants 1 to 64, got '" + v + "'");
-      }
+    if (auto why = take_value(a, v, o, given)) {
+      return refuse(std::move(*why));
     }
   }
-  if (controllers.empty()) {
-    return refuse("--controller is required");
-  }
-  std::string error;
-  if (!parse_controllers(controllers, o.controllers, error)) {
-    return refuse(error);
-  }
-  if (o.out_dir.empty()) {
-    return refuse("--out is required");
-  }
-  if (o.mode == Mode::population) {
-    if (!o.scenario_path.empty()) {
-      return refuse("--population draws its own logs; it takes no --scenario");
-    }
-    if (!have_seed) {
-      return refuse("--population needs --seed, so that the logs can be drawn again");
-    }
-    if (o.target != "host") {
-      return refuse("a population runs on the host target (--target qemu takes a --scenario)");
-    }
-  } else {
-    if (o.scenario_path.empty()) {
-      return refuse("--scenario is required (or --population)");
-    }
-    if (o.controllers.size() != 1) {
-      return refuse("a scenario run takes one controller");
-    }
-    if (have_seed) {
-      return refuse("--seed is for --population; a scenario carries its own sensors.seed");
-    }
-  }
-  if (o.target != "qemu" && !o.image.empty()) {
-    return refuse("--image is for --target qemu");
+  if (auto why = check_together(o, given)) {
+    return refuse(std::move(*why));
   }
   return {o, {}};
 }

@@ -78,69 +78,90 @@ FaultCase sensor_case(const Channel& ch, const char* mode, Transform t, Phase p,
           nullptr};
 }
 
+// Reaction budgets [ms]: each depends on the channel and the check, never on the phase.
+struct SensorBudgets {
+  double saw_rail_ms;
+  double tach_rail_ms;
+  double tach_lost_ms;
+  double tach_leap_ms;
+  double armature_rail_ms;
+  double saw_stuck_ms;
+};
+
+// The saw current: any rail is a sensor fault, handed over to the backup.
+void add_saw_current_cases(std::vector<FaultCase>& cases, Phase p, const SensorBudgets& b) {
+  cases.push_back(sensor_case(kSaw, "open", open(), p, Expect::backup, Fault::saw_current_sensor,
+                              b.saw_rail_ms));
+  cases.push_back(sensor_case(kSaw, "shorted", shorted(), p, Expect::backup,
+                              Fault::saw_current_sensor, b.saw_rail_ms));
+  if (p == Phase::cut) {
+    cases.push_back(sensor_case(kSaw, "stuck", stuck(), p, Expect::backup,
+                                Fault::saw_current_sensor, b.saw_stuck_ms, 6000.0));
+  } else {
+    cases.push_back(sensor_case(kSaw, "stuck", stuck(), p, Expect::none, std::nullopt, 0.0));
+  }
+  cases.push_back(
+      sensor_case(kSaw, "noisy", noisy(kSaw.noise_sigma), p, Expect::none, std::nullopt, 0.0));
+  cases.push_back(sensor_case(kSaw, "spikes", spikes(), p, Expect::none, std::nullopt, 0.0));
+  cases.push_back(
+      sensor_case(kSaw, "delayed", delayed(kSaw.delay_reads), p, Expect::none, std::nullopt, 0.0));
+  cases.push_back(sensor_case(kSaw, "intermittent", intermittent(), p, Expect::backup,
+                              Fault::saw_current_sensor, b.saw_rail_ms + 250.0));
+}
+
+// The tachometer: a rail anywhere; a leap to 0 rpm (open, a loose contact) wherever the
+// carriage moves, the backup's moves included; frozen where a planned move runs.
+void add_tachometer_cases(std::vector<FaultCase>& cases, Phase p, const SensorBudgets& b) {
+  const bool at_speed = p != Phase::idle;
+  const auto leap_fault = at_speed ? std::optional(Fault::tachometer) : std::nullopt;
+  const Expect leap_reaction = at_speed ? stop_kind(p, true) : Expect::none;
+  cases.push_back(sensor_case(kTach, "open", open(), p, leap_reaction, leap_fault, b.tach_leap_ms));
+  cases.push_back(sensor_case(kTach, "shorted", shorted(), p, stop_kind(p, true), Fault::tachometer,
+                              b.tach_rail_ms));
+  cases.push_back(
+      sensor_case(kTach, "stuck", stuck(), p, moving(p) ? stop_kind(p, true) : Expect::none,
+                  moving(p) ? std::optional(Fault::tachometer) : std::nullopt, b.tach_lost_ms));
+  cases.push_back(
+      sensor_case(kTach, "noisy", noisy(kTach.noise_sigma), p, Expect::none, std::nullopt, 0.0));
+  cases.push_back(sensor_case(kTach, "spikes", spikes(), p, Expect::none, std::nullopt, 0.0));
+  cases.push_back(sensor_case(kTach, "delayed", delayed(kTach.delay_reads), p, Expect::none,
+                              std::nullopt, 0.0));
+  cases.push_back(sensor_case(kTach, "intermittent", intermittent(), p, leap_reaction, leap_fault,
+                              b.tach_leap_ms));
+}
+
+// The DC (armature) current feeds only the lost-tachometer check and the backup's
+// tracking: a rail stops the cycle; anything inside the range goes unnoticed, and
+// harmlessly.
+void add_armature_current_cases(std::vector<FaultCase>& cases, Phase p, const SensorBudgets& b) {
+  cases.push_back(sensor_case(kArmature, "open", open(), p, Expect::none, std::nullopt, 0.0));
+  cases.push_back(sensor_case(kArmature, "shorted", shorted(), p, stop_kind(p, false),
+                              Fault::armature_current_sensor, b.armature_rail_ms));
+  cases.push_back(sensor_case(kArmature, "stuck", stuck(), p, Expect::none, std::nullopt, 0.0));
+  cases.push_back(sensor_case(kArmature, "noisy", noisy(kArmature.noise_sigma), p, Expect::none,
+                              std::nullopt, 0.0));
+  cases.push_back(sensor_case(kArmature, "spikes", spikes(), p, Expect::none, std::nullopt, 0.0));
+  cases.push_back(sensor_case(kArmature, "delayed", delayed(kArmature.delay_reads), p, Expect::none,
+                              std::nullopt, 0.0));
+  cases.push_back(
+      sensor_case(kArmature, "intermittent", intermittent(), p, Expect::none, std::nullopt, 0.0));
+}
+
 }  // namespace
 
 void add_sensor_cases(std::vector<FaultCase>& cases) {
-  const double saw_rail = budget(Fault::saw_current_sensor, 3 * kPeriodMs);
-  const double tach_rail = budget(Fault::tachometer, 3 * kPeriodMs);
-  const double tach_lost = budget(Fault::tachometer, ms(kDefaults.tach_lost_time_s));
-  const double tach_leap = budget(Fault::tachometer, 3 * kPeriodMs);
-  const double armature_rail = budget(Fault::armature_current_sensor, 3 * kPeriodMs);
-  const double stuck_ms =
-      budget(Fault::saw_current_sensor, ms(kDefaults.sensor_stuck_time_s)) + 2000.0;
+  const SensorBudgets budgets{
+      budget(Fault::saw_current_sensor, 3 * kPeriodMs),
+      budget(Fault::tachometer, 3 * kPeriodMs),
+      budget(Fault::tachometer, ms(kDefaults.tach_lost_time_s)),
+      budget(Fault::tachometer, 3 * kPeriodMs),
+      budget(Fault::armature_current_sensor, 3 * kPeriodMs),
+      budget(Fault::saw_current_sensor, ms(kDefaults.sensor_stuck_time_s)) + 2000.0,
+  };
   for (Phase p : kPhases) {
-    // The saw current: any rail is a sensor fault, handed over to the backup.
-    cases.push_back(
-        sensor_case(kSaw, "open", open(), p, Expect::backup, Fault::saw_current_sensor, saw_rail));
-    cases.push_back(sensor_case(kSaw, "shorted", shorted(), p, Expect::backup,
-                                Fault::saw_current_sensor, saw_rail));
-    if (p == Phase::cut) {
-      cases.push_back(sensor_case(kSaw, "stuck", stuck(), p, Expect::backup,
-                                  Fault::saw_current_sensor, stuck_ms, 6000.0));
-    } else {
-      cases.push_back(sensor_case(kSaw, "stuck", stuck(), p, Expect::none, std::nullopt, 0.0));
-    }
-    cases.push_back(
-        sensor_case(kSaw, "noisy", noisy(kSaw.noise_sigma), p, Expect::none, std::nullopt, 0.0));
-    cases.push_back(sensor_case(kSaw, "spikes", spikes(), p, Expect::none, std::nullopt, 0.0));
-    cases.push_back(sensor_case(kSaw, "delayed", delayed(kSaw.delay_reads), p, Expect::none,
-                                std::nullopt, 0.0));
-    cases.push_back(sensor_case(kSaw, "intermittent", intermittent(), p, Expect::backup,
-                                Fault::saw_current_sensor, saw_rail + 250.0));
-
-    // The tachometer: a rail anywhere; a leap to 0 rpm (open, a loose contact) wherever
-    // the carriage moves, the backup's moves included; frozen where a planned move runs.
-    const bool at_speed = p != Phase::idle;
-    const auto leap_fault = at_speed ? std::optional(Fault::tachometer) : std::nullopt;
-    const Expect leap_reaction = at_speed ? stop_kind(p, true) : Expect::none;
-    cases.push_back(sensor_case(kTach, "open", open(), p, leap_reaction, leap_fault, tach_leap));
-    cases.push_back(sensor_case(kTach, "shorted", shorted(), p, stop_kind(p, true),
-                                Fault::tachometer, tach_rail));
-    cases.push_back(
-        sensor_case(kTach, "stuck", stuck(), p, moving(p) ? stop_kind(p, true) : Expect::none,
-                    moving(p) ? std::optional(Fault::tachometer) : std::nullopt, tach_lost));
-    cases.push_back(
-        sensor_case(kTach, "noisy", noisy(kTach.noise_sigma), p, Expect::none, std::nullopt, 0.0));
-    cases.push_back(sensor_case(kTach, "spikes", spikes(), p, Expect::none, std::nullopt, 0.0));
-    cases.push_back(sensor_case(kTach, "delayed", delayed(kTach.delay_reads), p, Expect::none,
-                                std::nullopt, 0.0));
-    cases.push_back(sensor_case(kTach, "intermittent", intermittent(), p, leap_reaction, leap_fault,
-                                tach_leap));
-
-    // The DC (armature) current feeds only the lost-tachometer check and the backup's
-    // tracking: a rail stops the cycle; anything inside the range goes unnoticed, and
-    // harmlessly.
-    cases.push_back(sensor_case(kArmature, "open", open(), p, Expect::none, std::nullopt, 0.0));
-    cases.push_back(sensor_case(kArmature, "shorted", shorted(), p, stop_kind(p, false),
-                                Fault::armature_current_sensor, armature_rail));
-    cases.push_back(sensor_case(kArmature, "stuck", stuck(), p, Expect::none, std::nullopt, 0.0));
-    cases.push_back(sensor_case(kArmature, "noisy", noisy(kArmature.noise_sigma), p, Expect::none,
-                                std::nullopt, 0.0));
-    cases.push_back(sensor_case(kArmature, "spikes", spikes(), p, Expect::none, std::nullopt, 0.0));
-    cases.push_back(sensor_case(kArmature, "delayed", delayed(kArmature.delay_reads), p,
-                                Expect::none, std::nullopt, 0.0));
-    cases.push_back(
-        sensor_case(kArmature, "intermittent", intermittent(), p, Expect::none, std::nullopt, 0.0));
+    add_saw_current_cases(cases, p, budgets);
+    add_tachometer_cases(cases, p, budgets);
+    add_armature_current_cases(cases, p, budgets);
   }
 }
 

@@ -23,9 +23,8 @@ void run_to_cut_position(rig::SimulatedSaw& s, double at_m) {
   s.run_until([&] { return s.plant().truth().cut_position_m >= at_m; }, 60.0);
 }
 
-}  // namespace
-
-void add_machine_cases(std::vector<FaultCase>& cases) {
+// The emergency stop, the drive's ready signal and the travel limits act in every phase.
+void add_switch_cases(std::vector<FaultCase>& cases) {
   for (Phase p : kPhases) {
     cases.push_back(make(
         "emergency stop", p, stop_kind(p, true), Fault::emergency_stop,
@@ -53,6 +52,10 @@ void add_machine_cases(std::vector<FaultCase>& cases) {
           s.board().forward_limit_fake().clear_fault();
         }));
   }
+}
+
+// The log's photocells: a missing face stops the cycle, a missing tail only warns.
+void add_photocell_cases(std::vector<FaultCase>& cases) {
   // No log at the blade: the face photocell stays dark through the entry. Seen only
   // 0.6 m into the entry, so the budget is the window.
   cases.push_back(make(
@@ -68,6 +71,9 @@ void add_machine_cases(std::vector<FaultCase>& cases) {
         [](rig::SimulatedSaw& s) { s.board().tail_fake().set_fault([](bool) { return false; }); },
         [](rig::SimulatedSaw& s) { s.board().tail_fake().clear_fault(); }));
   }
+}
+
+void add_knot_cases(std::vector<FaultCase>& cases) {
   // A knot the regulator cannot cut at its slowest feed, so the overcurrent trip must
   // stop it: at the face (12x the log's hardness, met in the entry, where the guard creeps
   // through anything softer) and 2 m in (5x, met in the cut; the population's hardest is
@@ -90,6 +96,14 @@ void add_machine_cases(std::vector<FaultCase>& cases) {
     };
     cases.push_back(std::move(c));
   }
+}
+
+}  // namespace
+
+void add_machine_cases(std::vector<FaultCase>& cases) {
+  add_switch_cases(cases);
+  add_photocell_cases(cases);
+  add_knot_cases(cases);
 }
 
 void add_link_and_loop_cases(std::vector<FaultCase>& cases) {

@@ -17,6 +17,77 @@ struct Rms {
   double value() const { return weight > 0.0 ? std::sqrt(sum / weight) : 0.0; }
 };
 
+// The cut: from the first sample at or past the face to the first at or past the end.
+// Either index is trace.size() when the trace never gets there.
+struct CutSpan {
+  std::size_t start;
+  std::size_t end;
+};
+
+CutSpan find_cut(const std::vector<Sample>& trace, double length_m) {
+  std::size_t start = trace.size();
+  std::size_t end = trace.size();
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    if (start == trace.size() && trace[i].x_m >= 0.0) {
+      start = i;
+    }
+    if (start != trace.size() && trace[i].x_m >= length_m) {
+      end = i;
+      break;
+    }
+  }
+  return {start, end};
+}
+
+// The face and the end are crossed between two samples: interpolating gives the instant
+// itself, not that of the sample after it.
+double crossing_time_s(const std::vector<Sample>& trace, std::size_t i, double level_m) {
+  if (i == 0 || trace[i].x_m == trace[i - 1].x_m) {
+    return trace[i].time_s;
+  }
+  const double f = (level_m - trace[i - 1].x_m) / (trace[i].x_m - trace[i - 1].x_m);
+  return trace[i - 1].time_s + f * (trace[i].time_s - trace[i - 1].time_s);
+}
+
+// The peak, the overcurrent integral and the RMS errors over samples start..last.
+void add_tracking_metrics(const std::vector<Sample>& trace, std::size_t start, std::size_t last,
+                          const RunLimits& limits, double length_m, Metrics& m) {
+  // Over x in [entry + 0.2, length - 0.1], each sample weighted by the distance it moved.
+  const double from = limits.entry_length_m + 0.2;
+  const double to = length_m - 0.1;
+  Rms current;
+  Rms kj;
+  for (std::size_t i = start; i <= last; ++i) {
+    const Sample& s = trace[i];
+    m.current_peak_a = std::max(m.current_peak_a, s.load_current_a);
+    if (i > start) {
+      const double dt = s.time_s - trace[i - 1].time_s;
+      m.overcurrent_a_s += std::max(0.0, s.load_current_a - limits.current_limit_a) * dt;
+      const double dx = s.x_m - trace[i - 1].x_m;
+      if (dx > 0.0 && s.x_m >= from && s.x_m <= to) {
+        current.add(s.load_current_a - limits.current_limit_a, dx);
+        if (s.kj_true_a_per_rpm > 0.0) {
+          kj.add(s.kj_estimate_a_per_rpm / s.kj_true_a_per_rpm - 1.0, dx);
+        }
+      }
+    }
+  }
+  m.current_rms_error_a = current.value();
+  m.kj_rms_rel_error = kj.value();
+}
+
+// How far past the end before the carriage first stands still.
+double overtravel_m(const std::vector<Sample>& trace, std::size_t end, double length_m) {
+  double furthest = length_m;
+  for (std::size_t i = end; i < trace.size(); ++i) {
+    furthest = std::max(furthest, trace[i].x_m);
+    if (std::abs(trace[i].feed_m_s) < 1e-4) {
+      break;
+    }
+  }
+  return furthest - length_m;
+}
+
 }  // namespace
 
 double oracle_speed_m_s(const plant_sim::LogProfile& log, const RunLimits& l, double x) {
@@ -63,69 +134,21 @@ Metrics compute_metrics(const std::vector<Sample>& trace, const plant_sim::LogPr
   Metrics m;
   m.oracle_cut_time_s = oracle_cut_time_s(log, limits);
   const double length = log.length_m();
-  // The cut: from the first sample at or past the face to the first at or past the end.
-  std::size_t start = trace.size();
-  std::size_t end = trace.size();
-  for (std::size_t i = 0; i < trace.size(); ++i) {
-    if (start == trace.size() && trace[i].x_m >= 0.0) {
-      start = i;
-    }
-    if (start != trace.size() && trace[i].x_m >= length) {
-      end = i;
-      break;
-    }
-  }
-  if (start == trace.size()) {
+  const CutSpan cut = find_cut(trace, length);
+  if (cut.start == trace.size()) {
     return m;
   }
-  m.cut_complete = end != trace.size();
-  const std::size_t last = m.cut_complete ? end : trace.size() - 1;
-  // Interpolate the crossing instants between samples.
-  const auto crossing = [&](std::size_t i, double level) {
-    if (i == 0 || trace[i].x_m == trace[i - 1].x_m) {
-      return trace[i].time_s;
-    }
-    const double f = (level - trace[i - 1].x_m) / (trace[i].x_m - trace[i - 1].x_m);
-    return trace[i - 1].time_s + f * (trace[i].time_s - trace[i - 1].time_s);
-  };
-  const double t0 = crossing(start, 0.0);
+  m.cut_complete = cut.end != trace.size();
+  const std::size_t last = m.cut_complete ? cut.end : trace.size() - 1;
+  const double t0 = crossing_time_s(trace, cut.start, 0.0);
   if (m.cut_complete) {
-    m.cut_time_s = crossing(end, length) - t0;
+    m.cut_time_s = crossing_time_s(trace, cut.end, length) - t0;
     m.throughput_ratio = m.oracle_cut_time_s / m.cut_time_s;
     m.mean_feed_m_min = length / m.cut_time_s * 60.0;
   }
-  // Over x in [entry + 0.2, length - 0.1], each sample weighted by the distance it moved.
-  const double from = limits.entry_length_m + 0.2;
-  const double to = length - 0.1;
-  Rms current;
-  Rms kj;
-  for (std::size_t i = start; i <= last; ++i) {
-    const Sample& s = trace[i];
-    m.current_peak_a = std::max(m.current_peak_a, s.load_current_a);
-    if (i > start) {
-      const double dt = s.time_s - trace[i - 1].time_s;
-      m.overcurrent_a_s += std::max(0.0, s.load_current_a - limits.current_limit_a) * dt;
-      const double dx = s.x_m - trace[i - 1].x_m;
-      if (dx > 0.0 && s.x_m >= from && s.x_m <= to) {
-        current.add(s.load_current_a - limits.current_limit_a, dx);
-        if (s.kj_true_a_per_rpm > 0.0) {
-          kj.add(s.kj_estimate_a_per_rpm / s.kj_true_a_per_rpm - 1.0, dx);
-        }
-      }
-    }
-  }
-  m.current_rms_error_a = current.value();
-  m.kj_rms_rel_error = kj.value();
-  // Overtravel: how far past the end before the carriage first stands still.
+  add_tracking_metrics(trace, cut.start, last, limits, length, m);
   if (m.cut_complete) {
-    double furthest = length;
-    for (std::size_t i = end; i < trace.size(); ++i) {
-      furthest = std::max(furthest, trace[i].x_m);
-      if (std::abs(trace[i].feed_m_s) < 1e-4) {
-        break;
-      }
-    }
-    m.overtravel_m = furthest - length;
+    m.overtravel_m = overtravel_m(trace, cut.end, length);
   }
   return m;
 }

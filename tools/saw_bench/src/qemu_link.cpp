@@ -14,10 +14,62 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <vector>
 
 namespace bench {
 namespace pil = board::mps2::pil;
+namespace {
+
+// UART0 (the operator port) is unused: the operator link rides in the frames.
+std::vector<std::string> qemu_command(const QemuOptions& o) {
+  const std::string limit = std::to_string(o.timeout_s);
+  const std::string icount = "shift=" + std::to_string(o.icount_shift) + ",sleep=off";
+  return {"timeout",  "--kill-after=5", limit,      "qemu-system-arm",
+          "-M",       "mps2-an386",     "-cpu",     "cortex-m4",
+          "-display", "none",           "-monitor", "none",
+          "-serial",  "null",           "-serial",  "stdio",
+          "-icount",  icount,           "-kernel",  o.image};
+}
+
+// Unique per link: several links run in one process (population threads).
+std::string next_stderr_path() {
+  static std::atomic<unsigned> links{0};
+  return (std::filesystem::temp_directory_path() /
+          ("saw-qemu-" + std::to_string(getpid()) + "-" + std::to_string(links++) + ".log"))
+      .string();
+}
+
+// Built before fork: the child of a threaded process may not allocate.
+std::vector<char*> argv_of(std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
+  for (auto& a : args) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
+  return argv;
+}
+
+// In the forked child, so only async-signal-safe calls: no allocation, no exceptions.
+[[noreturn]] void exec_qemu(const std::array<int, 2>& down, const std::array<int, 2>& up,
+                            const char* stderr_path, const std::vector<char*>& argv) {
+  dup2(down[0], STDIN_FILENO);
+  dup2(up[1], STDOUT_FILENO);
+  const int messages = open(stderr_path, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  if (messages >= 0) {
+    dup2(messages, STDERR_FILENO);
+    close(messages);
+  }
+  close(down[0]);
+  close(down[1]);
+  close(up[0]);
+  close(up[1]);
+  execvp(argv[0], argv.data());
+  _exit(127);
+}
+
+}  // namespace
 
 double instructions_from_systick(std::uint32_t counts, int icount_shift) {
   constexpr double kNsPerSysTick = 1e9 / 25e6;  // the board's 25 MHz clock
@@ -86,43 +138,15 @@ bool QemuLink::start(const QemuOptions& o) {
   if (pipe2(down.data(), O_CLOEXEC) != 0 || pipe2(up.data(), O_CLOEXEC) != 0) {
     return fail("pipe: " + std::to_string(errno));
   }
-  const std::string limit = std::to_string(o.timeout_s);
-  const std::string icount = "shift=" + std::to_string(o.icount_shift) + ",sleep=off";
-  // UART0 (the operator port) is unused: the operator link rides in the frames.
-  std::vector<std::string> args = {"timeout",  "--kill-after=5", limit,      "qemu-system-arm",
-                                   "-M",       "mps2-an386",     "-cpu",     "cortex-m4",
-                                   "-display", "none",           "-monitor", "none",
-                                   "-serial",  "null",           "-serial",  "stdio",
-                                   "-icount",  icount,           "-kernel",  o.image};
-  static std::atomic<unsigned> links{0};  // several links in one process (population threads)
-  stderr_path_ = (std::filesystem::temp_directory_path() /
-                  ("saw-qemu-" + std::to_string(getpid()) + "-" + std::to_string(links++) + ".log"))
-                     .string();
-  // Built before fork: the child of a threaded process may not allocate.
-  std::vector<char*> argv;
-  argv.reserve(args.size() + 1);
-  for (auto& a : args) {
-    argv.push_back(a.data());
-  }
-  argv.push_back(nullptr);
+  std::vector<std::string> args = qemu_command(o);
+  stderr_path_ = next_stderr_path();
+  const std::vector<char*> argv = argv_of(args);
   pid_ = fork();
   if (pid_ < 0) {
     return fail("fork: " + std::to_string(errno));
   }
   if (pid_ == 0) {
-    dup2(down[0], STDIN_FILENO);
-    dup2(up[1], STDOUT_FILENO);
-    const int messages = open(stderr_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    if (messages >= 0) {
-      dup2(messages, STDERR_FILENO);
-      close(messages);
-    }
-    close(down[0]);
-    close(down[1]);
-    close(up[0]);
-    close(up[1]);
-    execvp(argv[0], argv.data());
-    _exit(127);
+    exec_qemu(down, up, stderr_path_.c_str(), argv);
   }
   close(down[0]);
   close(up[1]);

@@ -9,8 +9,10 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "bench/fault_matrix.hpp"
 
@@ -37,32 +39,110 @@ int usage() {
   return 2;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Args {
   bool matrix = false;
   std::uint64_t periods = 0;
   std::uint64_t seed = 1;
   std::string only;
   std::string doc;
+};
+
+// Nothing when the command line is a usage error.
+std::optional<Args> parse_args(int argc, char** argv) {
+  Args args;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
     if (a == "--matrix") {
-      matrix = true;
+      args.matrix = true;
     } else if (a == "--false-trips" && has_value) {
-      periods = std::stoull(argv[++i]);
+      args.periods = std::stoull(argv[++i]);
     } else if (a == "--seed" && has_value) {
-      seed = std::stoull(argv[++i]);
+      args.seed = std::stoull(argv[++i]);
     } else if (a == "--only" && has_value) {
-      only = argv[++i];
+      args.only = argv[++i];
     } else if (a == "--doc" && has_value) {
-      doc = argv[++i];
+      args.doc = argv[++i];
     } else {
-      return usage();
+      return std::nullopt;
     }
   }
-  if (!matrix && periods == 0) {
+  if (!args.matrix && args.periods == 0) {
+    return std::nullopt;
+  }
+  return args;
+}
+
+// What a run prints, kept for the doc, and whether it failed.
+struct Report {
+  std::string text;
+  bool failed = false;
+};
+
+// As each case fails, so that a long matrix shows its failures before the table.
+void print_failure(const bench::CaseResult& r) {
+  std::cerr << "FAIL " << r.fault << " in " << bench::name(r.phase) << ":";
+  for (const auto& f : r.failures) {
+    std::cerr << ' ' << f << ';';
+  }
+  std::cerr << '\n';
+}
+
+Report run_matrix(const std::string& only, const plant_sim::Scenario& paper) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<bench::CaseResult> results;
+  for (const bench::FaultCase& c : bench::fault_cases()) {
+    if (!only.empty() && c.fault.find(only) == std::string::npos) {
+      continue;
+    }
+    results.push_back(bench::run_case(c, paper));
+    const bench::CaseResult& r = results.back();
+    if (!r.pass) {
+      print_failure(r);
+    }
+  }
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  Report report{bench::matrix_markdown(results), bench::totals(results).failed > 0};
+  std::cout << report.text << "(" << wall_s << " s)\n";
+  return report;
+}
+
+Report run_false_trips(std::uint64_t periods, std::uint64_t seed,
+                       const plant_sim::Scenario& paper) {
+  const auto r = bench::run_false_trip_campaign(periods, seed, paper);
+  std::ostringstream out;
+  out << r.periods << " control periods of 5 ms ("
+      << static_cast<double>(r.periods) * 0.005 / 3600.0 << " h of operation): " << r.logs
+      << " random logs (seed " << seed << "), " << r.cycles << " boards cut, **" << r.false_trips
+      << " false trips**.\n";
+  for (const auto& t : r.trips) {
+    out << "- " << t << '\n';
+  }
+  Report report{out.str(), r.false_trips > 0};
+  std::cout << report.text;
+  return report;
+}
+
+// False when the doc lacks a section's markers; the doc is then left as it was.
+bool update_doc(const Args& args, const std::string& matrix_text, const std::string& trips_text) {
+  std::ifstream in(args.doc);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string updated = text.str();
+  if ((args.matrix && !replace_section(updated, "matrix", matrix_text)) ||
+      (args.periods > 0 && !replace_section(updated, "false-trips", trips_text))) {
+    return false;
+  }
+  std::ofstream(args.doc) << updated;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::optional<Args> args = parse_args(argc, argv);
+  if (!args) {
     return usage();
   }
   const auto paper = plant_sim::load_scenario_file(kPaperScenario);
@@ -73,54 +153,19 @@ int main(int argc, char** argv) {
   bool failed = false;
   std::string matrix_text;
   std::string trips_text;
-  if (matrix) {
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<bench::CaseResult> results;
-    for (const bench::FaultCase& c : bench::fault_cases()) {
-      if (!only.empty() && c.fault.find(only) == std::string::npos) {
-        continue;
-      }
-      results.push_back(bench::run_case(c, *paper.scenario));
-      const bench::CaseResult& r = results.back();
-      if (!r.pass) {
-        std::cerr << "FAIL " << r.fault << " in " << bench::name(r.phase) << ":";
-        for (const auto& f : r.failures) {
-          std::cerr << ' ' << f << ';';
-        }
-        std::cerr << '\n';
-      }
-    }
-    const double wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    matrix_text = bench::matrix_markdown(results);
-    failed = failed || bench::totals(results).failed > 0;
-    std::cout << matrix_text << "(" << wall_s << " s)\n";
+  if (args->matrix) {
+    const Report matrix = run_matrix(args->only, *paper.scenario);
+    matrix_text = matrix.text;
+    failed = failed || matrix.failed;
   }
-  if (periods > 0) {
-    const auto r = bench::run_false_trip_campaign(periods, seed, *paper.scenario);
-    std::ostringstream out;
-    out << r.periods << " control periods of 5 ms ("
-        << static_cast<double>(r.periods) * 0.005 / 3600.0 << " h of operation): " << r.logs
-        << " random logs (seed " << seed << "), " << r.cycles << " boards cut, **" << r.false_trips
-        << " false trips**.\n";
-    for (const auto& t : r.trips) {
-      out << "- " << t << '\n';
-    }
-    trips_text = out.str();
-    failed = failed || r.false_trips > 0;
-    std::cout << trips_text;
+  if (args->periods > 0) {
+    const Report trips = run_false_trips(args->periods, args->seed, *paper.scenario);
+    trips_text = trips.text;
+    failed = failed || trips.failed;
   }
-  if (!doc.empty()) {
-    std::ifstream in(doc);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string updated = text.str();
-    if ((matrix && !replace_section(updated, "matrix", matrix_text)) ||
-        (periods > 0 && !replace_section(updated, "false-trips", trips_text))) {
-      std::cerr << "saw-reliability: " << doc << " lacks its section markers\n";
-      return 2;
-    }
-    std::ofstream(doc) << updated;
+  if (!args->doc.empty() && !update_doc(*args, matrix_text, trips_text)) {
+    std::cerr << "saw-reliability: " << args->doc << " lacks its section markers\n";
+    return 2;
   }
   return failed ? 1 : 0;
 }
