@@ -52,13 +52,13 @@ void Background::read_link(std::int64_t now_us) {
 
 void Background::run() {
   std::uint32_t sequence = 0;
-  TickWindow window{};
-  if (ends_.window.read(window, sequence)) {
-    window_ = window;
+  TickWindow window_read{};
+  if (ends_.window.read(window_read, sequence)) {
+    window_ = window_read;
   }
-  FastStatus status{};
-  if (ends_.status.read(status, sequence)) {
-    status_ = status;
+  FastStatus status_read{};
+  if (ends_.status.read(status_read, sequence)) {
+    status_ = status_read;
   }
   relay_.answer(tx_);
   const std::int64_t now_us = io_.clock.now().since_boot().count_us();

@@ -23,6 +23,7 @@ using firmware::CycleState;
 using firmware::LinkTransmitter;
 
 // A port that takes at most `per_write` bytes a call, as a UART's ring would.
+// NOLINTNEXTLINE(cppcoreguidelines-virtual-class-destructor): final, only ever destroyed as itself
 class SlowPort final : public hal::SerialPort {
  public:
   explicit SlowPort(std::size_t per_write) : per_write_(per_write) {}
@@ -38,6 +39,7 @@ class SlowPort final : public hal::SerialPort {
   std::size_t per_write_;
 };
 
+// NOLINTNEXTLINE(cppcoreguidelines-virtual-class-destructor): final, only ever destroyed as itself
 class HandClock final : public hal::Clock {
  public:
   std::int64_t now_us = 0;

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 
 #include "firmware/derived_config.hpp"
@@ -56,56 +57,83 @@ CheckContext healthy_context(std::uint32_t tick) {
 // sample the checks see (after the tachometer screen), or to the raw reading; and the
 // ticks the condition itself takes to build up (a charge, a count of silent ticks, a
 // sample to compare with) before its hold begins.
+// Each also states, independently of the table, the fault it must latch and the ticks of
+// its hold at the default configuration (docs/firmware.md).
 struct Provocation {
   std::function<void(FastInputs&, CheckContext&, std::uint32_t tick)> apply;
+  Fault fault;
+  std::uint32_t hold_ticks;
   std::uint32_t build_up = 0;
   bool on_the_raw_reading = false;
 };
 constexpr std::uint32_t kSettledTicks = 16;
 
+const std::map<std::string, Provocation> kProvocations = {
+    {"emergency_stop",
+     {[](auto& in, auto&, auto) { in.emergency_stop = true; }, Fault::emergency_stop, 1}},
+    {"drive_not_ready",
+     {[](auto& in, auto&, auto) { in.drive_ready = false; }, Fault::drive_not_ready, 2}},
+    {"travel_limit",
+     {[](auto& in, auto&, auto) { in.forward_limit = true; }, Fault::travel_limit, 1}},
+    // 0.2 s of I_A above 17.9 + 6 A.
+    {"overcurrent",
+     {[](auto& in, auto&, auto) { in.saw_current_a = 18.0F + 17.9F + 6.5F; }, Fault::overcurrent,
+      40}},
+    {"saw_current_rail",
+     {[](auto& in, auto&, auto) { in.saw_counts = 4095; }, Fault::saw_current_sensor, 3}},
+    {"saw_current_low",
+     {[](auto& in, auto&, auto) { in.saw_current_a = 8.0F; }, Fault::saw_current_sensor, 40}},
+    // 2 s frozen in the cut, counted from the first repeat.
+    {"saw_current_stuck",
+     {[](auto& in, auto&, auto) { in.saw_counts = 1500; }, Fault::saw_current_sensor, 400, 1}},
+    {"converter_failed",
+     {[](auto& in, auto&, auto) { in.adc_ok = false; }, Fault::saw_current_sensor, 1}},
+    {"armature_current_rail",
+     {[](auto& in, auto&, auto) { in.armature_counts = 0; }, Fault::armature_current_sensor, 3}},
+    {"tachometer_rail",
+     {[](auto& in, auto&, auto) { in.tach_counts = 4095; }, Fault::tachometer, 3}},
+    // Not one count while the drive pushes 80 A: (80 - 10) A x 5 ms a tick passes the
+    // 1.5 A s on the fifth.
+    {"tachometer_frozen",
+     {[](auto& in, auto&, auto) {
+        in.tach_counts = healthy(kSettledTicks - 1).tach_counts;
+        in.armature_current_a = 80.0F;
+      },
+      Fault::tachometer, 1, 4}},
+    // 0.3 s of 45 A and no speed.
+    {"tachometer_lost",
+     {[](auto& in, auto&, auto) {
+        in.speed_rpm = 0.0F;
+        in.armature_current_a = 45.0F;
+      },
+      Fault::tachometer, 60}},
+    // Frozen through the entry at the entry feed (1.5 ripple cycles at 136 rpm are 41 ms:
+    // 8 ticks), counted from the first repeat.
+    {"tachometer_still",
+     {[](auto& in, auto& ctx, auto) {
+        in.tach_counts = 2100;
+        ctx.state = CycleState::entry;
+        ctx.reference_rpm = kLimits.entry_rpm;
+      },
+      Fault::tachometer, 8, 1}},
+    // 0.1 s against the engaged direction.
+    {"tachometer_backwards",
+     {[](auto& in, auto&, auto) { in.speed_rpm = -25.0F; }, Fault::tachometer, 20}},
+    // The screen holds two leaps and takes the third.
+    {"tachometer_leaping",
+     {[](auto& in, auto&, auto) { in.speed_rpm = 900.0F; }, Fault::tachometer, 1, 2, true}},
+    // Every tick 8 ms after the last.
+    {"tick_late",
+     {[](auto& in, auto&, std::uint32_t tick) {
+        in.now_us += 3000 * static_cast<std::int64_t>(tick + 1 - kSettledTicks);
+      },
+      Fault::loop_overrun, 1}},
+    // No new answer: stale from the second tick, over two windows on the eighteenth.
+    {"load_loop_silent",
+     {[](auto&, auto& ctx, auto) { ctx.load_sequence = 1; }, Fault::loop_overrun, 1, 17}},
+};
 const std::map<std::string, Provocation>& provocations() {
-  static const std::map<std::string, Provocation> p = {
-      {"emergency_stop", {[](auto& in, auto&, auto) { in.emergency_stop = true; }}},
-      {"drive_not_ready", {[](auto& in, auto&, auto) { in.drive_ready = false; }}},
-      {"travel_limit", {[](auto& in, auto&, auto) { in.forward_limit = true; }}},
-      {"overcurrent", {[](auto& in, auto&, auto) { in.saw_current_a = 18.0F + 17.9F + 6.5F; }}},
-      {"saw_current_rail", {[](auto& in, auto&, auto) { in.saw_counts = 4095; }}},
-      {"saw_current_low", {[](auto& in, auto&, auto) { in.saw_current_a = 8.0F; }}},
-      {"saw_current_stuck", {[](auto& in, auto&, auto) { in.saw_counts = 1500; }, 1}},
-      {"converter_failed", {[](auto& in, auto&, auto) { in.adc_ok = false; }}},
-      {"armature_current_rail", {[](auto& in, auto&, auto) { in.armature_counts = 0; }}},
-      {"tachometer_rail", {[](auto& in, auto&, auto) { in.tach_counts = 4095; }}},
-      // Not one count while the drive pushes 80 A: (80 - 10) A x 5 ms a tick passes the
-      // 1.5 A s on the fifth.
-      {"tachometer_frozen",
-       {[](auto& in, auto&, auto) {
-          in.tach_counts = healthy(kSettledTicks - 1).tach_counts;
-          in.armature_current_a = 80.0F;
-        },
-        4}},
-      {"tachometer_lost", {[](auto& in, auto&, auto) {
-         in.speed_rpm = 0.0F;
-         in.armature_current_a = 45.0F;
-       }}},
-      // Frozen through the entry at the entry feed: counted from the first repeat.
-      {"tachometer_still",
-       {[](auto& in, auto& ctx, auto) {
-          in.tach_counts = 2100;
-          ctx.state = CycleState::entry;
-          ctx.reference_rpm = kLimits.entry_rpm;
-        },
-        1}},
-      {"tachometer_backwards", {[](auto& in, auto&, auto) { in.speed_rpm = -25.0F; }}},
-      // The screen holds two leaps and takes the third.
-      {"tachometer_leaping", {[](auto& in, auto&, auto) { in.speed_rpm = 900.0F; }, 2, true}},
-      // Every tick 8 ms after the last.
-      {"tick_late", {[](auto& in, auto&, std::uint32_t tick) {
-         in.now_us += 3000 * static_cast<std::int64_t>(tick + 1 - kSettledTicks);
-       }}},
-      // No new answer: stale from the second tick, over two windows on the eighteenth.
-      {"load_loop_silent", {[](auto&, auto& ctx, auto) { ctx.load_sequence = 1; }, 17}},
-  };
-  return p;
+  return kProvocations;
 }
 
 // Ticks of a healthy sample with the check's provocation on top, until `fault` latches;
@@ -151,8 +179,11 @@ TEST_P(FastCheckRow, LatchesItsFaultAfterItsHold) {
   ASSERT_EQ(provocations().count(check.name), 1U) << check.name << " has no provocation";
   FastSupervisor s = settled();
   ASSERT_EQ(s.faults().latched(), 0U) << "healthy ticks latch nothing";
-  const std::uint32_t due = provocations().at(check.name).build_up + kLimits.ticks(check.hold);
-  EXPECT_EQ(ticks_until(s, check.name, check.fault, due + 50U), due) << check.name;
+  const Provocation& p = provocations().at(check.name);
+  EXPECT_EQ(check.fault, p.fault) << check.name;
+  EXPECT_EQ(kLimits.ticks(check.hold), p.hold_ticks) << check.name;
+  const std::uint32_t due = p.build_up + p.hold_ticks;
+  EXPECT_EQ(ticks_until(s, check.name, p.fault, due + 50U), due) << check.name;
 }
 
 TEST_P(FastCheckRow, APersistingCauseSurvivesAReset) {
@@ -160,7 +191,13 @@ TEST_P(FastCheckRow, APersistingCauseSurvivesAReset) {
   FastSupervisor s = settled();
   ASSERT_NE(ticks_until(s, check.name, check.fault, 2000), 0U) << check.name;
   const std::uint32_t remaining = s.faults().reset();
-  EXPECT_EQ((remaining & firmware::bit(check.fault)) != 0U, check.cause_persists) << check.name;
+  // The safety inputs, the overcurrent and the converters at a rail are judged at rest too.
+  static const std::set<std::string> kPersisting = {
+      "emergency_stop",   "drive_not_ready",  "travel_limit",    "overcurrent",
+      "saw_current_rail", "converter_failed", "tachometer_rail", "armature_current_rail"};
+  const bool persists = kPersisting.count(check.name) == 1U;
+  EXPECT_EQ(check.cause_persists, persists) << check.name;
+  EXPECT_EQ((remaining & firmware::bit(check.fault)) != 0U, persists) << check.name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, FastCheckRow, testing::ValuesIn(firmware::kFastChecks),

@@ -67,6 +67,65 @@ extern "C" void saw_after_main(int /*result*/) {
   board::cortex_m::system_reset();
 }
 
+namespace {
+
+// The first error of a frame that is not the next tick, or none.
+pil::LinkError check_frame(pil::Decoder::Event event, const pil::Decoder& decoder,
+                           std::uint32_t expected, pil::TickPayload& in) {
+  if (event == pil::Decoder::Event::error) {
+    return decoder.error();
+  }
+  if (decoder.frame().type != pil::Type::tick) {
+    return pil::LinkError::bad_type;
+  }
+  if (decoder.frame().sequence != expected) {
+    return pil::LinkError::bad_sequence;
+  }
+  return pil::parse(decoder.frame(), in) ? pil::LinkError::none : pil::LinkError::bad_payload;
+}
+
+// One tick frame's worth of the board: the sensor values into the pins, the background
+// pass the bytes are due, the 5 ms interrupt and every eighth tick the 40 ms one, the
+// remaining background passes, and the outputs as the interrupts left them.
+pil::OutputsPayload run_tick(const pil::TickPayload& in, std::uint32_t tick, firmware::Firmware& fw,
+                             FrameSerial& operator_link, LockstepWatchdog& watchdog) {
+  pins.analog_in[0] = in.saw_current_counts;
+  pins.analog_in[1] = in.tachometer_counts;
+  pins.analog_in[2] = in.armature_current_counts;
+  pins.input_levels = in.input_levels;
+  operator_link.receive(in.link, in.link_length);
+  bench_clock.set(
+      hal::Instant::from_boot(board::mps2::kSpeedLoopPeriod * static_cast<std::int64_t>(tick)));
+  // The bytes came in during the last 5 ms, so the main loop has seen them before this
+  // tick, as on the host bench and on a real board.
+  fw.background();
+  speed_timer.trigger();
+  const std::uint32_t load_fires = load_timer.fires();
+  if (tick % static_cast<std::uint32_t>(kTicksPerLoadTick) == 0U) {
+    load_timer.trigger();
+  }
+  const bool load_tick = load_timer.fires() != load_fires;  // it really ran
+  if (watchdog.expired()) {
+    record_reset_cause(pil::ResetCause::watchdog);
+    board::cortex_m::system_reset();
+  }
+  for (int i = 1; i < kBackgroundPassesPerTick; ++i) {
+    fw.background();
+  }
+  pil::OutputsPayload out;
+  out.drive_reference_counts = pins.analog_out;
+  out.output_levels = pins.output_levels;
+  out.state = static_cast<std::uint8_t>(fw.status().state);
+  out.faults = fw.status().faults;
+  out.speed_tick_cost = speed_timer.last_cost();
+  out.load_tick_cost = load_tick ? load_timer.last_cost() : 0U;
+  out.flags = load_tick ? pil::kLoadTickRan : 0U;
+  out.link_length = static_cast<std::uint8_t>(operator_link.take(out.link, pil::kLinkBytesPerTick));
+  return out;
+}
+
+}  // namespace
+
 extern "C" int saw_main() {
   std::uint32_t exception = 0;
   const pil::ResetCause cause = take_reset_cause(exception);
@@ -112,15 +171,7 @@ extern "C" int saw_main() {
     }
     pil::TickPayload in;
     if (failed == pil::LinkError::none) {
-      if (event == pil::Decoder::Event::error) {
-        failed = decoder.error();
-      } else if (decoder.frame().type != pil::Type::tick) {
-        failed = pil::LinkError::bad_type;
-      } else if (decoder.frame().sequence != expected) {
-        failed = pil::LinkError::bad_sequence;
-      } else if (!pil::parse(decoder.frame(), in)) {
-        failed = pil::LinkError::bad_payload;
-      }
+      failed = check_frame(event, decoder, expected, in);
     }
     if (failed != pil::LinkError::none) {
       // A broken link is lost I/O: the drive is released to the backup for good, and
@@ -131,42 +182,8 @@ extern "C" int saw_main() {
       send(pil::make_frame(pil::Type::nak, expected, pil::NakPayload{failed, expected}));
       continue;
     }
-
-    pins.analog_in[0] = in.saw_current_counts;
-    pins.analog_in[1] = in.tachometer_counts;
-    pins.analog_in[2] = in.armature_current_counts;
-    pins.input_levels = in.input_levels;
-    operator_link.receive(in.link, in.link_length);
-    bench_clock.set(hal::Instant::from_boot(board::mps2::kSpeedLoopPeriod *
-                                            static_cast<std::int64_t>(expected)));
-    // The bytes came in during the last 5 ms, so the main loop has seen them before this
-    // tick, as on the host bench and on a real board.
-    fw.background();
-    speed_timer.trigger();
-    const std::uint32_t load_fires = load_timer.fires();
-    if (expected % static_cast<std::uint32_t>(kTicksPerLoadTick) == 0U) {
-      load_timer.trigger();
-    }
-    const bool load_tick = load_timer.fires() != load_fires;  // it really ran
-    if (watchdog.expired()) {
-      record_reset_cause(pil::ResetCause::watchdog);
-      board::cortex_m::system_reset();
-    }
-    for (int i = 1; i < kBackgroundPassesPerTick; ++i) {
-      fw.background();
-    }
-
-    pil::OutputsPayload out;
-    out.drive_reference_counts = pins.analog_out;
-    out.output_levels = pins.output_levels;
-    out.state = static_cast<std::uint8_t>(fw.status().state);
-    out.faults = fw.status().faults;
-    out.speed_tick_cost = speed_timer.last_cost();
-    out.load_tick_cost = load_tick ? load_timer.last_cost() : 0U;
-    out.flags = load_tick ? pil::kLoadTickRan : 0U;
-    out.link_length =
-        static_cast<std::uint8_t>(operator_link.take(out.link, pil::kLinkBytesPerTick));
-    send(pil::make_frame(pil::Type::outputs, expected, out));
+    send(pil::make_frame(pil::Type::outputs, expected,
+                         run_tick(in, expected, fw, operator_link, watchdog)));
     ++expected;
   }
 }

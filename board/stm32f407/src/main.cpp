@@ -44,6 +44,11 @@ struct RetainedLog {
   std::uint32_t receive_errors_inverse;
 };
 
+constexpr firmware::Scaling kFirmwareScaling{.saw_current = kSawCurrentInput.scaling,
+                                             .tachometer = kTachometerInput.scaling,
+                                             .armature_current = kArmatureCurrentInput.scaling,
+                                             .drive_reference = kDriveReferenceOutput.scaling};
+
 // NOLINTBEGIN(cppcoreguidelines-avoid-non-const-global-variables): the board's parts
 // live for the program and the vector table reaches them.
 [[gnu::section(".noinit")]] RetainedLog retained_log;
@@ -91,15 +96,30 @@ firmware::ProductionLog& production_log(bool ram_lost) {
   return r.log;
 }
 
+// The output pins: configured first, in their safe states, with the alarm lit until the
+// firmware says otherwise.
+struct Outputs {
+  GpioOutput drive_forward{kDriveForwardPin};
+  GpioOutput drive_reverse{kDriveReversePin};
+  GpioOutput computer_select{kComputerSelectPin};
+  GpioOutput alarm{kAlarmPin};
+
+  void configure_safe() {
+    drive_forward.configure(hal::State::inactive);
+    drive_reverse.configure(hal::State::inactive);
+    computer_select.configure(hal::State::inactive);
+    alarm.configure(hal::State::active);
+  }
+};
+
 // Nothing runs the loops: drive off, backup selected, alarm lit, and wait. If the
 // watchdog was started it resets the board, which retries; if not, this is the end.
-[[noreturn]] void park(GpioOutput& forward, GpioOutput& reverse, GpioOutput& select,
-                       GpioOutput& alarm) {
+[[noreturn]] void park(Outputs& o) {
   board::cortex_m::disable_interrupts();
-  forward.set_inactive();
-  reverse.set_inactive();
-  select.set_inactive();
-  alarm.set_active();
+  o.drive_forward.set_inactive();
+  o.drive_reverse.set_inactive();
+  o.computer_select.set_inactive();
+  o.alarm.set_active();
   for (;;) {
     asm volatile("wfi");  // NOLINT(hicpp-no-assembler): sleep until the watchdog resets
   }
@@ -123,6 +143,33 @@ extern "C" void saw_after_main(int /*result*/) {
   board::cortex_m::system_reset();
 }
 
+namespace {
+
+// "BOOT saw-stm32f407 ...", also after a clock-tree failure (on the HSI's rate), unless no
+// clock is known at all. Blocking, with a bounded wait per byte.
+void send_boot_line(std::uint32_t reset_flags, const ClockTreeResult& clocks,
+                    std::uint32_t exception, std::uint32_t receive_errors) {
+  const bool clocks_ok = clocks.status == hal::Status::ok;
+  if (clocks.fault != ClockFault::hsi_not_restored &&
+      link.start(clocks_ok ? kLinkBaud : kLinkBaudOnHsi) == hal::Status::ok) {
+    const BootLine line =
+        boot_line({reset_cause(reset_flags), clocks.fault, exception, receive_errors});
+    static_cast<void>(link.write_blocking(line.text, line.length));
+  }
+}
+
+// The contacts, and the timers and the ADC stopped with the core under a debugger, so a
+// breakpoint does not pile up ticks (the watchdog does the same in its start()).
+void start_inputs(GpioInput (&inputs)[8]) {
+  for (GpioInput& input : inputs) {
+    input.configure();
+  }
+  board::cortex_m::set_bits32(reg::dbgmcu::kApb1Fz,
+                              reg::dbgmcu::kTim2Stop | reg::dbgmcu::kTim5Stop);
+}
+
+}  // namespace
+
 extern "C" int saw_main() {
   // The vector table is sector 0's (stm32f407.ld): named, not left to the boot alias at 0.
   board::cortex_m::write32(board::cortex_m::kScbVtor, kFlashBase);
@@ -133,60 +180,34 @@ extern "C" int saw_main() {
   const std::uint32_t receive_errors = take_receive_errors(lost_ram);
   const ClockTreeResult clocks = start_clock_tree();
 
-  // The outputs first, in their safe states; the alarm lit until the firmware says
-  // otherwise.
-  static GpioOutput drive_forward(kDriveForwardPin);
-  static GpioOutput drive_reverse(kDriveReversePin);
-  static GpioOutput computer_select(kComputerSelectPin);
-  static GpioOutput alarm(kAlarmPin);
-  drive_forward.configure(hal::State::inactive);
-  drive_reverse.configure(hal::State::inactive);
-  computer_select.configure(hal::State::inactive);
-  alarm.configure(hal::State::active);
-
-  // The boot line, also after a clock-tree failure (on the HSI's rate), unless no clock
-  // is known at all. Blocking, with a bounded wait per byte.
-  const bool clocks_ok = clocks.status == hal::Status::ok;
-  if (clocks.fault != ClockFault::hsi_not_restored &&
-      link.start(clocks_ok ? kLinkBaud : kLinkBaudOnHsi) == hal::Status::ok) {
-    const BootLine line =
-        boot_line({reset_cause(reset_flags), clocks.fault, exception, receive_errors});
-    static_cast<void>(link.write_blocking(line.text, line.length));
+  static Outputs outputs;
+  outputs.configure_safe();
+  send_boot_line(reset_flags, clocks, exception, receive_errors);
+  if (clocks.status != hal::Status::ok) {
+    park(outputs);  // no rate in board.hpp holds
   }
-  if (!clocks_ok) {
-    park(drive_forward, drive_reverse, computer_select, alarm);  // no rate in board.hpp holds
-  }
-
   static GpioInput inputs[8] = {GpioInput(kEmergencyStopPin), GpioInput(kDriveReadyPin),
                                 GpioInput(kAtLoadingPin),     GpioInput(kAtEntryPin),
                                 GpioInput(kLogFacePin),       GpioInput(kTailPin),
                                 GpioInput(kForwardLimitPin),  GpioInput(kReverseLimitPin)};
-  for (GpioInput& input : inputs) {
-    input.configure();
-  }
-  // Timers and the ADC stop with the core under a debugger, so a breakpoint does not
-  // pile up ticks (the watchdog does the same in its start()).
-  board::cortex_m::set_bits32(reg::dbgmcu::kApb1Fz,
-                              reg::dbgmcu::kTim2Stop | reg::dbgmcu::kTim5Stop);
+  start_inputs(inputs);
   clock.start();
   static AdcSampler sampler(clock);
-  static AdcInput saw_current(sampler, 0);
-  static AdcInput tachometer(sampler, 1);
-  static AdcInput armature_current(sampler, 2);
+  static AdcInput adc[3] = {AdcInput(sampler, 0), AdcInput(sampler, 1), AdcInput(sampler, 2)};
   static DacOutput drive_reference;
   sampler.start();
   drive_reference.start();
   static IndependentWatchdog watchdog;
   static FlashParameterStore store(clock, watchdog);
 
-  static const firmware::Io io{.saw_current = saw_current,
-                               .tachometer = tachometer,
-                               .armature_current = armature_current,
+  static const firmware::Io io{.saw_current = adc[0],
+                               .tachometer = adc[1],
+                               .armature_current = adc[2],
                                .drive_reference = drive_reference,
-                               .drive_forward = drive_forward,
-                               .drive_reverse = drive_reverse,
-                               .computer_select = computer_select,
-                               .alarm = alarm,
+                               .drive_forward = outputs.drive_forward,
+                               .drive_reverse = outputs.drive_reverse,
+                               .computer_select = outputs.computer_select,
+                               .alarm = outputs.alarm,
                                .emergency_stop = inputs[0],
                                .drive_ready = inputs[1],
                                .at_loading = inputs[2],
@@ -201,14 +222,9 @@ extern "C" int saw_main() {
                                .link = link,
                                .watchdog = watchdog,
                                .store = store};
-  static const firmware::Scaling scaling{.saw_current = kSawCurrentInput.scaling,
-                                         .tachometer = kTachometerInput.scaling,
-                                         .armature_current = kArmatureCurrentInput.scaling,
-                                         .drive_reference = kDriveReferenceOutput.scaling};
-  static firmware::Firmware fw(io, scaling, production_log(lost_ram));
-
+  static firmware::Firmware fw(io, kFirmwareScaling, production_log(lost_ram));
   if (fw.start() != hal::Status::ok) {
-    park(drive_forward, drive_reverse, computer_select, alarm);
+    park(outputs);
   }
   for (;;) {
     fw.background();

@@ -29,6 +29,7 @@ enum class Hold : std::uint8_t {
   count_,
 };
 inline constexpr int kHoldCount = static_cast<int>(Hold::count_);
+static_assert(kHoldCount == 9, "FastLimits gives each policy a default");
 
 // What the 5 ms loop derives from its configuration.
 struct FastLimits {

@@ -128,13 +128,13 @@ inline DriveCommand DriveControl::step(const CycleOutputs& out, CycleState state
   }
   const auto dirs = interlock_.update(out.drive_off ? Direction::none : out.direction, speed_rpm,
                                       c.standstill_rpm, c.direction_dead_time_s, drive_detail::kDt);
-  const float reference_rpm = reference(out, state, dirs, c, limits);
+  const float filtered_rpm = reference(out, state, dirs, c, limits);
   DriveCommand command;
   command.computer_in_control = true;
   command.forward = dirs.forward;
   command.reverse = dirs.reverse;
   if (dirs.forward || dirs.reverse) {
-    command.current_a = speed_pi_.step(reference_rpm - speed_rpm);
+    command.current_a = speed_pi_.step(filtered_rpm - speed_rpm);
     command.pi_at_limit = speed_pi_.at_limit();
   } else {
     ramp_.set(0.0F);

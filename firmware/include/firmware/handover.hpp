@@ -2,10 +2,10 @@
 //   5 ms tick (highest priority) > 40 ms tick > background (main loop).
 // A higher context can interrupt a lower one at any instruction, never the other way
 // round, and nothing runs truly in parallel. Each primitive has exactly one writer
-// context and one reader context (the configuration: two readers), and the compiler
-// keeps it so: the operations are private, reached only through the primitive's writer
-// end or its reader end, and each context is handed only the ends it uses
-// (mailboxes.hpp). docs/firmware.md tabulates who writes and who reads what.
+// context, and readers of higher or of lower priority as the primitive allows; the
+// compiler keeps it so: the operations are private, reached only through the
+// primitive's writer end or its reader end, and each context is handed only the ends it
+// uses (mailboxes.hpp). docs/firmware.md tabulates who writes and who reads what.
 #pragma once
 
 #include <atomic>

@@ -1,7 +1,7 @@
-// Everything two of the firmware's contexts share, in one place: each mailbox has one
-// writer context and one reader context (the configuration two readers), and each
-// context's type receives only the ends it uses (SpeedLoop::Ends, LoadLoop::Ends,
-// Background::Ends). docs/firmware.md draws them.
+// Everything the firmware's contexts share, in one place: each mailbox has one writer
+// context and the readers its comment names, and each context's type receives only the
+// ends it uses (SpeedLoop::Ends, LoadLoop::Ends, Background::Ends). docs/firmware.md
+// draws them.
 #pragma once
 
 #include <cstdint>

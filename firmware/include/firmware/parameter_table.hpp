@@ -120,12 +120,12 @@ constexpr ParameterField field(bool Config::*flag) {
 }
 
 struct ParameterInfo {
-  const char* name;
-  const char* unit;
+  const char* name = nullptr;
+  const char* unit = nullptr;
   ParameterField field;
-  float minimum;
-  float maximum;
-  Takes takes;
+  float minimum = 0.0F;
+  float maximum = 0.0F;
+  Takes takes = Takes::effect_now;
 };
 
 inline constexpr ParameterInfo kParameters[] = {

@@ -189,10 +189,10 @@ class FastSupervisor {
     // than its budget allows (docs/performance.md).
 #pragma GCC unroll 32
     for (std::size_t i = 0; i < kFastCheckCount; ++i) {
-      const FastCheck& check = kFastChecks[i];
-      const bool now = s.*check.condition;
-      raised |= debounce_[i].update(now, limits.ticks(check.hold)) ? bit(check.fault) : 0U;
-      present |= (check.cause_persists && now) ? bit(check.fault) : 0U;
+      const FastCheck& row = kFastChecks[i];
+      const bool now = s.*row.condition;
+      raised |= debounce_[i].update(now, limits.ticks(row.hold)) ? bit(row.fault) : 0U;
+      present |= (row.cause_persists && now) ? bit(row.fault) : 0U;
     }
     faults_.raise_all(raised);
     faults_.set_causes(kFastCheckFaults | kReportedOnceFaults, present);
