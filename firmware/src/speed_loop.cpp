@@ -27,10 +27,15 @@ void SpeedLoop::safe_outputs() {
   io_.drive_reference.write(scaling_.drive_reference.to_counts(0.0F));
 }
 
-void SpeedLoop::start(std::uint32_t boot_faults) {
+// The published configuration, and the limits the background derived from it.
+[[gnu::always_inline]] inline void SpeedLoop::take_config() {
   const PublishedConfig& published = ends_.config.view();
   config_ = published.config;
   limits_ = published.fast;
+}
+
+void SpeedLoop::start(std::uint32_t boot_faults) {
+  take_config();
   config_sequence_ = ends_.config.sequence();
   drive_.configure(speed_pi_config(config_));
   supervisor_.faults().raise_all(boot_faults);
@@ -41,9 +46,7 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
   if (!ends_.config.fresh(config_sequence_)) {
     return;
   }
-  const PublishedConfig& published = ends_.config.view();
-  config_ = published.config;
-  limits_ = published.fast;
+  take_config();
   drive_.reconfigure(speed_pi_config(config_));
 }
 

@@ -324,6 +324,36 @@ TEST(LoadDeadlines, FeedTheWatchdogOnlyWhenBothLoopsRanInTime) {
       << "reported with the next window";
 }
 
+TEST(LoadDeadlines, WantTheFiveMsLoopToHaveRunItsEightTicks) {
+  firmware::LoadDeadlines d;
+  d.check(window(1), true, 0);
+  firmware::TickWindow w = window(2);
+  w.ticks = window(1).ticks + 8U;
+  EXPECT_EQ(d.check(w, true, 0), 0U);
+  EXPECT_TRUE(d.finish(1000)) << "eight ticks";
+  const std::uint32_t at_two = w.ticks;
+  w = window(3);
+  w.ticks = at_two + 17U;  // the 5 ms loop ran seventeen ticks in a window
+  EXPECT_EQ(d.check(w, true, 0), 0U);
+  EXPECT_FALSE(d.finish(1000));
+  const std::uint32_t at_three = w.ticks;
+  w = window(4);
+  w.ticks = at_three + 5U;  // and five in the next
+  EXPECT_EQ(d.check(w, true, 0), 0U);
+  EXPECT_FALSE(d.finish(1000));
+}
+
+TEST(LoadDeadlines, ExcuseASaveStillUnderWay) {
+  firmware::LoadDeadlines d;
+  d.check(window(1), true, 0);
+  EXPECT_EQ(d.check(window(3), true, 1), 0U) << "a save began";
+  EXPECT_EQ(d.check(window(3), true, 1), 0U) << "and is still going: odd, unchanged";
+  EXPECT_EQ(d.check(window(3), true, 1), 0U);
+  EXPECT_EQ(d.check(window(3), true, 2), 0U) << "it ended";
+  EXPECT_EQ(d.check(window(3), true, 2), 0U);
+  EXPECT_EQ(d.check(window(3), true, 2), firmware::bit(Fault::loop_overrun));
+}
+
 TEST(LoadDeadlines, ExcuseTwoWindowsAfterASave) {
   firmware::LoadDeadlines d;
   d.check(window(1), true, 0);

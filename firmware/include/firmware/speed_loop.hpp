@@ -43,6 +43,7 @@ class SpeedLoop {
   void tick();
 
  private:
+  void take_config();
   void adopt_config();
   FastInputs sense();
   void supervise(const FastInputs& in);
