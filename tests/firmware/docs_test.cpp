@@ -60,10 +60,12 @@ TEST(Docs, ParameterTableMatchesTheCode) {
   }
 }
 
+const char* const kReactionNames[] = {"warn", "feed hold", "controlled stop", "hand-over to backup",
+                                      "immediate stop"};
+
 TEST(Docs, FaultTableMatchesTheCode) {
   const auto table = rows();
-  const char* reactions[] = {"warn", "feed hold", "controlled stop", "hand-over to backup",
-                             "immediate stop"};
+  const auto& reactions = kReactionNames;
   for (const auto& f : firmware::kFaults) {
     const auto it = table.find(f.name);
     ASSERT_NE(it, table.end()) << f.name << " is not in docs/firmware.md";
@@ -125,12 +127,13 @@ TEST(Docs, TheFastCheckTableIsTheCodes) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const firmware::FastCheck& check = firmware::kFastChecks[i];
     const auto& c = rows[i];
-    ASSERT_GE(c.size(), 6U);
+    ASSERT_GE(c.size(), 7U);
     EXPECT_EQ(c[0], std::to_string(i + 1));
     EXPECT_EQ(c[1], check.name);
     EXPECT_EQ(c[3], hold_text(check.hold)) << check.name;
     EXPECT_EQ(c[4], std::string("`") + firmware::info(check.fault).name + "`") << check.name;
-    EXPECT_EQ(c[5], check.cause_persists ? "yes" : "no") << check.name;
+    EXPECT_EQ(c[5], kReactionNames[static_cast<int>(check.reaction())]) << check.name;
+    EXPECT_EQ(c[6], check.cause_persists ? "yes" : "no") << check.name;
   }
 }
 

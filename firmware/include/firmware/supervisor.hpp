@@ -86,6 +86,9 @@ struct FastCheck {
   // The condition is the fault's cause: an operator reset finds it still there while
   // it holds. The others' causes are taken as gone once latched; a reset tests again.
   bool cause_persists;
+
+  // What the firmware does when the check fires: its fault's reaction (faults.hpp).
+  constexpr Reaction reaction() const { return info(fault).reaction; }
 };
 
 inline constexpr FastCheck kFastChecks[] = {
