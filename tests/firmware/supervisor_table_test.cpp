@@ -299,6 +299,11 @@ TEST(SlowChecks, ReportWhatIdentificationTuningAndTheLinkShow) {
   in.link_silent_ms = 5000;
   in.state = CycleState::idle;
   EXPECT_EQ(causes(in), 0U) << "the link matters only while the carriage is active";
+  in = identifying();
+  in.tuner_configured = false;
+  EXPECT_EQ(causes(in), firmware::bit(Fault::estimator_unhealthy)) << "no tuner in the cut";
+  in.state = CycleState::return_to_entry;
+  EXPECT_EQ(causes(in), 0U) << "no tuner is needed out of the cut";
 }
 
 firmware::TickWindow window(std::uint32_t number) {
@@ -322,6 +327,68 @@ TEST(LoadDeadlines, FeedTheWatchdogOnlyWhenBothLoopsRanInTime) {
   EXPECT_FALSE(d.finish(20000)) << "half the period spent";
   EXPECT_EQ(d.check(window(7), true, 0), firmware::bit(Fault::loop_overrun))
       << "reported with the next window";
+}
+
+TEST(FastSupervisor, ASilentLoadLoopIsOneOverrunOnceItIsOne) {
+  // Sixteen ticks without an answer are no fault and no overrun; the seventeenth is
+  // both, counted once however long the silence lasts.
+  for (const std::uint32_t silent : {16U, 17U, 40U}) {
+    FastSupervisor s = settled();
+    for (std::uint32_t n = 0; n <= silent; ++n) {
+      const std::uint32_t tick = kSettledTicks + n;
+      FastInputs in = healthy(tick);
+      CheckContext ctx = healthy_context(tick);
+      ctx.load_sequence = 3;  // the answer of tick 16, and none after it
+      s.screen_tachometer(in);
+      s.check(in, ctx, kConfig, kLimits);
+    }
+    const bool overrun = silent > 16U;
+    EXPECT_EQ(s.faults().is_latched(Fault::loop_overrun), overrun) << silent;
+    EXPECT_EQ(s.overruns(), overrun ? 1U : 0U) << silent;
+  }
+}
+
+TEST(LoadDeadlines, TheFirstWindowIsNoOverrunWhateverItsNumber) {
+  firmware::LoadDeadlines d;
+  EXPECT_EQ(d.check(window(5), true, 0), 0U);
+  EXPECT_EQ(d.check(window(6), true, 0), 0U);
+}
+
+// The 5 ms loop ran `ticks` ticks between two windows that follow each other.
+bool fed_after(std::uint32_t ticks) {
+  firmware::LoadDeadlines d;
+  firmware::TickWindow w = window(1);
+  d.check(w, true, 0);
+  w.number = 2;
+  w.ticks += ticks;
+  EXPECT_EQ(d.check(w, true, 0), 0U);
+  return d.finish(1000);
+}
+
+TEST(LoadDeadlines, AcceptSevenToNineTicksBetweenWindows) {
+  EXPECT_FALSE(fed_after(6));
+  EXPECT_TRUE(fed_after(7));
+  EXPECT_TRUE(fed_after(8));
+  EXPECT_TRUE(fed_after(9));
+  EXPECT_FALSE(fed_after(10));
+}
+
+TEST(LoadDeadlines, AGapIsAnOverrunEvenInStep) {
+  firmware::LoadDeadlines d;
+  d.check(window(1), true, 0);
+  firmware::TickWindow w = window(3);
+  w.ticks = window(1).ticks + 8U;  // eight ticks on, but a window number skipped
+  EXPECT_EQ(d.check(w, true, 0), firmware::bit(Fault::loop_overrun));
+  EXPECT_FALSE(d.finish(1000));
+}
+
+TEST(LoadDeadlines, OverrunAtHalfThePeriod) {
+  firmware::LoadDeadlines d;
+  d.check(window(1), true, 0);
+  d.check(window(2), true, 0);
+  EXPECT_TRUE(d.finish(19999)) << "just under 20 ms";
+  d.check(window(3), true, 0);
+  EXPECT_FALSE(d.finish(20000));
 }
 
 TEST(LoadDeadlines, WantTheFiveMsLoopToHaveRunItsEightTicks) {

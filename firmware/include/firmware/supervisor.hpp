@@ -337,10 +337,9 @@ inline std::uint32_t slow_causes(const SlowCheckInputs& in, const Config& c) {
     causes |= bit(Fault::estimator_unhealthy);
   }
   // A guard: the tuner in use is always a configured one (start-up falls back on the
-  // defaults, which build; a rebuild swaps in only a spare that built), so this test
-  // cannot be true and its branches are excluded from coverage.
-  if (in.state == CycleState::cut &&  // GCOVR_EXCL_BR_LINE: a guard (above)
-      !in.tuner_configured) {         // GCOVR_EXCL_BR_LINE: a guard (above)
+  // defaults, which build; a rebuild swaps in only a spare that built), so in the
+  // firmware this is never true. It states the rule all the same.
+  if (in.state == CycleState::cut && !in.tuner_configured) {
     causes |= bit(Fault::estimator_unhealthy);
   }
   if (in.remote_control && supervision::is_active(in.state) &&
