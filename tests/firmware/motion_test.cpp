@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "fp_traps.hpp"
+
 namespace {
 
 using firmware::Odometry;
@@ -90,6 +92,7 @@ TEST(ApproachSpeed, IsTheBrakingProfileToTheFinalSpeed) {
   EXPECT_FLOAT_EQ(firmware::approach_speed_rpm(0.0F, final_rpm, brake_rpm_per_s, kK1), final_rpm);
   EXPECT_FLOAT_EQ(firmware::approach_speed_rpm(-1.0F, final_rpm, brake_rpm_per_s, kK1), final_rpm)
       << "past the point: the final speed";
+  const saw::test::ScopedFpTrapsOff traps_off;  // a NaN compared on purpose
   EXPECT_FLOAT_EQ(firmware::approach_speed_rpm(std::nanf(""), final_rpm, brake_rpm_per_s, kK1),
                   final_rpm)
       << "a NaN distance is no distance";
