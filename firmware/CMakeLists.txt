@@ -30,6 +30,10 @@ saw_firmware_library(firmware)
 add_library(firmware_seams OBJECT src/seams.cpp)
 target_link_libraries(firmware_seams PRIVATE firmware)
 saw_firmware_library(firmware_seams)
+# Its object files, one per line, for tools/check's freestanding-symbol check: CMake
+# alone knows where it puts them.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/firmware_seams.objects
+     CONTENT "$<JOIN:$<TARGET_OBJECTS:firmware_seams>,\n>\n")
 # The loops' code, at -O3 in the size-optimised MCU build (docs/performance.md).
 saw_hot_path(firmware SOURCES src/speed_loop.cpp src/load_loop.cpp
                               src/derived_config.cpp src/cycle.cpp src/motion.cpp src/interlock.cpp)

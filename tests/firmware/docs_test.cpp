@@ -65,13 +65,12 @@ const char* const kReactionNames[] = {"warn", "feed hold", "controlled stop", "h
 
 TEST(Docs, FaultTableMatchesTheCode) {
   const auto table = rows();
-  const auto& reactions = kReactionNames;
   for (const auto& f : firmware::kFaults) {
     const auto it = table.find(f.name);
     ASSERT_NE(it, table.end()) << f.name << " is not in docs/firmware.md";
     const auto& c = it->second;
     ASSERT_GE(c.size(), 5U);
-    EXPECT_EQ(c[3], reactions[static_cast<int>(f.reaction)]) << f.name;
+    EXPECT_EQ(c[3], kReactionNames[static_cast<int>(f.reaction)]) << f.name;
     EXPECT_EQ(std::stoi(c[4]), f.latency_periods) << f.name;
   }
 }
