@@ -13,6 +13,7 @@ add_library(firmware STATIC
   src/link_transmitter.cpp
   src/load_loop.cpp
   src/load_meter.cpp
+  src/machine_identifier.cpp
   src/motion.cpp
   src/operator_commands.cpp
   src/parameter_storage.cpp

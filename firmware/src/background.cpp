@@ -18,6 +18,7 @@ Background::Background(const BackgroundIo& io, ProductionLog& log, const Ends& e
 void Background::drain_records() {
   TelemetryRecord t{};
   while (ends_.telemetry.pop(t)) {
+    latest_record_ = t;
     if (telemetry_on_) {
       send_telemetry(t, tx_);
     }

@@ -131,6 +131,7 @@ void LoadLoop::start() {
   config_ = ends_.config.view().config;
   config_sequence_ = ends_.config.sequence();
   meter_.start(config_);
+  machine_.start(config_);
   reading_ = {0.0F, config_.current_setpoint_a, identification::LoadMeasure::linearised,
               config_.no_load_current_a};
   ends_.load.publish({0.0F, false, false, false, 0U, 0U});
@@ -196,6 +197,8 @@ void LoadLoop::start() {
   r.faults = w.faults;
   r.no_load_current_a = reading_.no_load_current_a;
   r.measure = static_cast<std::uint8_t>(reading_.measure);
+  r.load_lag_s = machine_.lags().load_lag_s;
+  r.speed_lag_s = machine_.lags().speed_lag_s;
   ends_.telemetry.push(r);
 }
 
@@ -219,6 +222,7 @@ void LoadLoop::tick() {
   const LoadSample s{w.state, previous_state_, m.load_a, speed,
                      after_override(m.setpoint_a, config_)};
   feed_.step(w, s, config_, ends_.tuner.active());
+  machine_.observe(w, m.load_a, speed, config_);
   causes |= supervise(w);
   ends_.load.publish(answer(w, s, causes));
   BoardRecord finished{};

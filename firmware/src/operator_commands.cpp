@@ -163,7 +163,7 @@ void Background::on_ping(const Token* /*t*/) {
   tx_.ok("pong");
 }
 void Background::on_status(const Token* /*t*/) {
-  send_status(status_, parameters_.config(), tx_);
+  send_status(status_, latest_record_, parameters_.config(), tx_);
 }
 void Background::on_faults(const Token* /*t*/) {
   send_faults(status_.faults, tx_);

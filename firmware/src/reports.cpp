@@ -59,8 +59,9 @@ void send_head(std::size_t count, LinkTransmitter& tx) {
 
 }  // namespace
 
-void send_status(const FastStatus& s, const Config& c, LinkTransmitter& tx) {
-  char text[200];
+void send_status(const FastStatus& s, const TelemetryRecord& identified, const Config& c,
+                 LinkTransmitter& tx) {
+  char text[LinkTransmitter::kMaxLineBytes];
   TextWriter w(text, sizeof(text));
   w.text("state=").text(name(s.state));
   w.text(" computer=").integer(s.computer_in_control ? 1 : 0);
@@ -69,6 +70,10 @@ void send_status(const FastStatus& s, const Config& c, LinkTransmitter& tx) {
   w.text(" saw_current_a=").fixed(s.saw_current_a, 2);
   w.text(" boards=").unsigned_integer(s.boards);
   w.text(" overruns=").unsigned_integer(s.overruns);
+  // What the firmware found of the machine; the open-ended fault list stays last.
+  w.text(" no_load_a=").fixed(identified.no_load_current_a, 2);
+  w.text(" tj_s=").fixed(identified.load_lag_s, 3);
+  w.text(" tn_s=").fixed(identified.speed_lag_s, 4);
   w.text(" faults=");
   fault_names(w, s.faults);
   tx.ok(w.data());
@@ -96,6 +101,8 @@ void send_telemetry(const TelemetryRecord& r, LinkTransmitter& tx) {
   w.character(' ').hex(r.faults, 4);
   w.character(' ').fixed(r.no_load_current_a, 2);
   w.character(' ').unsigned_integer(r.measure);
+  w.character(' ').fixed(r.load_lag_s, 3);
+  w.character(' ').fixed(r.speed_lag_s, 4);
   tx.send(w.data(), w.size());
 }
 

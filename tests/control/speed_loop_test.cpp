@@ -214,3 +214,54 @@ TEST(SpeedPi, InvalidConfigurationIsReportedAndInert) {
 }
 
 }  // namespace
+
+namespace {
+
+// The 63 % time of the fine-step closed loop above, with the IncrementalPi itself.
+double simulated_rise_time_s(double kn, double tau) {
+  control::IncrementalPi<double> pi({kn, tau, kSpeedPeriodS, {-1e6, 1e6}});
+  SpeedPlant plant;
+  double previous = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    const double u = pi.step(1.0 - plant.speed_rpm);
+    for (int j = 0; j < 100; ++j) {
+      plant.advance(u, kSpeedPeriodS / 100.0);
+      if (plant.speed_rpm >= 0.63) {
+        const double fraction = (0.63 - previous) / (plant.speed_rpm - previous);
+        return (k + (j + fraction) / 100.0) * kSpeedPeriodS;
+      }
+      previous = plant.speed_rpm;
+    }
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+TEST(SpeedLoopRiseTime, AgreesWithAFineStepSimulationOfTheSameLoop) {
+  for (const double kn : {0.5, 1.0, 2.0}) {
+    const auto rise = control::closed_loop_rise_time<double>(
+        {kAccelerationRpmPerSPerUnit, kCurrentLoopLagS}, {kn, 0.084, true}, kSpeedPeriodS);
+    ASSERT_TRUE(rise.valid) << kn;
+    const double reference = simulated_rise_time_s(kn, 0.084);
+    EXPECT_NEAR(rise.time_s, reference, 0.02 * reference) << kn;
+  }
+}
+
+TEST(SpeedLoopRiseTime, AHeavierCarriageIsSlower) {
+  const control::SpeedPiDesign<double> pi{1.0, 0.084, true};
+  const auto light = control::closed_loop_rise_time<double>({60.0, 0.0143}, pi, kSpeedPeriodS);
+  const auto heavy = control::closed_loop_rise_time<double>({30.0, 0.0143}, pi, kSpeedPeriodS);
+  ASSERT_TRUE(light.valid && heavy.valid);
+  EXPECT_GT(heavy.time_s, 1.3 * light.time_s);
+}
+
+TEST(SpeedLoopRiseTime, NonsenseOrALoopThatNeverGetsThereIsInvalid) {
+  const control::SpeedPiDesign<double> pi{1.0, 0.084, true};
+  EXPECT_FALSE(control::closed_loop_rise_time<double>({0.0, 0.0143}, pi, 0.005).valid);
+  EXPECT_FALSE(control::closed_loop_rise_time<double>({47.0, -1.0}, pi, 0.005).valid);
+  EXPECT_FALSE(
+      control::closed_loop_rise_time<double>({47.0, 0.0143}, {0.0, 0.084, true}, 0.005).valid);
+  // A thousand times too little gain: not at 63 % within a second.
+  EXPECT_FALSE(control::closed_loop_rise_time<double>({0.047, 0.0143}, pi, 0.005).valid);
+}

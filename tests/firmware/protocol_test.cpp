@@ -29,6 +29,8 @@ TEST_F(Protocol, InformationCommands) {
   const std::string status = sim_.command("STATUS");
   EXPECT_TRUE(starts_with(status, "OK state=backup computer=0 position_m=")) << status;
   EXPECT_NE(status.find("faults=none"), std::string::npos) << status;
+  // Nothing identified yet: the nominal no-load current and lags.
+  EXPECT_NE(status.find(" no_load_a=18.00 tj_s=0.150 tn_s=0.0300 "), std::string::npos) << status;
   EXPECT_EQ(sim_.command("FAULTS"), "OK none");
   EXPECT_EQ(sim_.command("LOG"), "OK count=0");
 }
@@ -166,12 +168,13 @@ TEST_F(Protocol, ShortcutsForOverrideMonitorTelemetryAndRemote) {
   sim_.run_for_ms(400);
   EXPECT_LE(sim_.telemetry().size(), on + 2U);
   // T time_ms state position_m feed_m_min current_a setpoint_a kj p0 p1 p2 faults i0 measure
+  //   load_lag_s speed_lag_s
   const std::string line = sim_.telemetry().back();
   int fields = 0;
   for (std::size_t i = 0; i <= line.size(); ++i) {
     fields += (i == line.size() || line[i] == ' ') ? 1 : 0;
   }
-  EXPECT_EQ(fields, 14) << line;
+  EXPECT_EQ(fields, 16) << line;
 }
 
 TEST_F(Protocol, BadInputGetsAnErrorAndChangesNothing) {

@@ -91,12 +91,15 @@ inline void check_parameter_value(const firmware::ParameterInfo& p, std::string_
 }
 
 // T <time_ms> <state> <position_m> <feed> <current> <setpoint> <kj> <p0> <p1> <p2> <faults>
-//   <no_load_current_a> <measure>
+//   <no_load_current_a> <measure> <load_lag_s> <speed_lag_s>
 inline void check_telemetry(std::string_view line, std::int64_t& last_time_ms) {
   require(line.size() <= kMaxLineBytes, "telemetry line within the longest line");
   const auto w = words(line);
-  require(w.size() == 14 && w[0] == "T", "telemetry has its fourteen fields");
+  require(w.size() == 16 && w[0] == "T", "telemetry has its sixteen fields");
   require(is_fixed_decimal(w[12]), "telemetry's no-load current is a finite decimal");
+  require(is_fixed_decimal(w[14]) && is_fixed_decimal(w[15]) && !w[14].starts_with('-') &&
+              !w[15].starts_with('-'),
+          "telemetry's identified lags are finite, not negative decimals");
   require(w[13] == "0" || w[13] == "1" || w[13] == "2", "telemetry's measure is 0, 1 or 2");
   require(is_fixed_decimal(w[1]) && !w[1].starts_with('-') && w[1].find('.') == w[1].npos,
           "telemetry time is a whole number of ms");

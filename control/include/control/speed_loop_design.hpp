@@ -52,4 +52,57 @@ constexpr SpeedPiDesign<Scalar> design_symmetric_optimum(const SpeedLoopPlant<Sc
           true};
 }
 
+// The 63 % time of the closed speed loop for a reference step, the T_N that the load
+// loop's tuning model takes as the speed loop's equivalent lag. The discrete PI (period
+// T, the incremental form of incremental_pi.hpp) is closed around the plant above,
+// simulated in steps of T / kSubsteps, exactly for an output held over each; T_sigma here is the
+// continuous part only (the hold's half sample is in the simulation itself). A type-II
+// loop overshoots, so the first crossing of 63 % is its T_N, interpolated between steps.
+// Invalid when the data are not positive or 63 % is not reached within kMaxSamples.
+template <Real Scalar>
+struct RiseTime {
+  Scalar time_s;
+  bool valid;
+};
+
+template <Real Scalar>
+constexpr RiseTime<Scalar> closed_loop_rise_time(const SpeedLoopPlant<Scalar>& plant,
+                                                 const SpeedPiDesign<Scalar>& pi,
+                                                 Scalar sample_period_s) {
+  constexpr int kSubsteps = 5;
+  constexpr int kMaxSamples = 200;
+  constexpr Scalar kLevel = static_cast<Scalar>(0.63);
+  const auto positive = [](Scalar v) { return is_finite(v) && v > Scalar{0}; };
+  if (!positive(plant.acceleration_rpm_per_s_per_unit) || !positive(plant.small_time_constant_s) ||
+      !positive(pi.gain) || !positive(pi.integral_time_s) || !positive(sample_period_s)) {
+    return {Scalar{0}, false};
+  }
+  const Scalar h = sample_period_s / static_cast<Scalar>(kSubsteps);
+  const Scalar lag_step = Scalar{1} - exp(-h / plant.small_time_constant_s);
+  const Scalar p0 = pi.gain * (Scalar{1} + sample_period_s / pi.integral_time_s);
+  Scalar speed = Scalar{0};
+  Scalar current = Scalar{0};
+  Scalar output = Scalar{0};
+  Scalar previous_error = Scalar{0};
+  for (int k = 0; k < kMaxSamples; ++k) {
+    const Scalar error = Scalar{1} - speed;
+    output += p0 * error - pi.gain * previous_error;
+    previous_error = error;
+    for (int j = 0; j < kSubsteps; ++j) {
+      const Scalar before = speed;
+      // The lag's current integrated exactly over the substep, then the lag itself.
+      const Scalar charge =
+          output * h - (output - current) * plant.small_time_constant_s * lag_step;
+      speed += plant.acceleration_rpm_per_s_per_unit * charge;
+      current += (output - current) * lag_step;
+      if (speed >= kLevel) {
+        const Scalar fraction = (kLevel - before) / (speed - before);
+        const Scalar steps = static_cast<Scalar>(k * kSubsteps + j) + fraction;
+        return {steps * h, true};
+      }
+    }
+  }
+  return {Scalar{0}, false};
+}
+
 }  // namespace control

@@ -101,6 +101,7 @@ class Background {
   bool telemetry_on_ = false;
   TickWindow window_{};
   FastStatus status_{};
+  TelemetryRecord latest_record_{};  // the last the 40 ms loop sent, for STATUS
 };
 
 }  // namespace firmware

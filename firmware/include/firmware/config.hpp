@@ -66,6 +66,9 @@ struct Config {
   float speed_pi_integral_time_s = 0.084F;
   float speed_reference_filter_s = 0.084F;  // planned moves only: cancels the PI zero
   float armature_current_limit_a = 80.0F;
+  // The drive's small lags behind the PI, from its data: the current loop's 2 T_DS and
+  // the tachometer's RC filter. With the identified K_m it gives T_N.
+  float drive_small_lag_s = 0.0143F;
 
   // Protection.
   float overcurrent_margin_a = 6.0F;  // hard trip above setpoint + margin ...

@@ -12,6 +12,7 @@
 #include "firmware/config.hpp"
 #include "firmware/io.hpp"
 #include "firmware/load_meter.hpp"
+#include "firmware/machine_identifier.hpp"
 #include "firmware/mailboxes.hpp"
 #include "firmware/records.hpp"
 #include "firmware/supervisor.hpp"
@@ -108,6 +109,7 @@ class LoadLoop {
   FeedControl feed_{};
   BoardTracker board_{};
   LoadMeter meter_{};
+  MachineIdentifier machine_{};
   // The last window's measure; its setpoint is before the override.
   LoadMeter::Reading reading_{0.0F, 17.9F, identification::LoadMeasure::linearised, 18.0F};
   CycleState previous_state_ = CycleState::idle;

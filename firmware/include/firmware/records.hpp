@@ -77,6 +77,8 @@ struct TelemetryRecord {
   std::uint32_t faults;
   float no_load_current_a;  // as tracked
   std::uint8_t measure;     // identification::LoadMeasure in use
+  float load_lag_s;         // T_j as identified (machine_identifier.hpp)
+  float speed_lag_s;        // T_N as identified
 };
 
 struct BoardRecord {

@@ -12,7 +12,9 @@
 
 namespace firmware {
 
-void send_status(const FastStatus& s, const Config& c, LinkTransmitter& tx);
+// The 5 ms loop's status, and what the 40 ms loop identified as of its last record.
+void send_status(const FastStatus& s, const TelemetryRecord& identified, const Config& c,
+                 LinkTransmitter& tx);
 void send_faults(std::uint32_t faults, LinkTransmitter& tx);
 // T time_ms state position_m feed_m_min current_a setpoint_a kj p0 p1 p2 faults_hex
 void send_telemetry(const TelemetryRecord& r, LinkTransmitter& tx);

@@ -183,6 +183,39 @@ PopulationResult run_population(int logs, std::uint64_t seed,
   return p;
 }
 
+namespace {
+
+// What the firmware identified against the truth, as relative errors over the runs of
+// controller c that identified anything.
+nlohmann::json identified_errors(const PopulationResult& p, std::size_t c, std::size_t per_log) {
+  struct Quantity {
+    const char* name;
+    double RunResult::*identified;
+    double RunResult::*truth;
+  };
+  constexpr Quantity kQuantities[] = {
+      {"no_load_current_rel_error", &RunResult::identified_no_load_current_a,
+       &RunResult::true_no_load_current_a},
+      {"load_lag_rel_error", &RunResult::identified_load_lag_s, &RunResult::true_load_lag_s},
+      {"speed_lag_rel_error", &RunResult::identified_speed_lag_s, &RunResult::true_speed_lag_s}};
+  nlohmann::json j;
+  for (const Quantity& q : kQuantities) {
+    std::vector<double> errors;
+    for (std::size_t i = c; i < p.runs.size(); i += per_log) {
+      const RunResult& r = p.runs[i].result;
+      if (r.*q.identified > 0.0 && r.*q.truth > 0.0) {
+        errors.push_back(r.*q.identified / r.*q.truth - 1.0);
+      }
+    }
+    const Distribution d = distribution(errors, false);
+    j[q.name] = {
+        {"mean", d.mean}, {"p5", d.p5}, {"p50", d.p50}, {"p95", d.p95}, {"runs", errors.size()}};
+  }
+  return j;
+}
+
+}  // namespace
+
 nlohmann::json population_json(const PopulationResult& p, std::uint64_t seed) {
   nlohmann::json j;
   j["spread"] = p.spread == Spread::mill ? "mill" : "none";
@@ -214,20 +247,7 @@ nlohmann::json population_json(const PopulationResult& p, std::uint64_t seed) {
         failures.push_back({{"log", r.log_index}, {"failure", r.failure}});
       }
     }
-    // What the firmware identified against the truth, as a relative error.
-    std::vector<double> i0_errors;
-    for (std::size_t i = c; i < p.runs.size(); i += per_log) {
-      const RunResult& r = p.runs[i].result;
-      if (r.identified_no_load_current_a > 0.0 && r.true_no_load_current_a > 0.0) {
-        i0_errors.push_back(r.identified_no_load_current_a / r.true_no_load_current_a - 1.0);
-      }
-    }
-    const Distribution i0 = distribution(i0_errors, false);
-    cj["identified"]["no_load_current_rel_error"] = {{"mean", i0.mean},
-                                                     {"p5", i0.p5},
-                                                     {"p50", i0.p50},
-                                                     {"p95", i0.p95},
-                                                     {"runs", i0_errors.size()}};
+    cj["identified"] = identified_errors(p, c, per_log);
     cj["runs"] = p.logs.size();
     cj["completed_runs"] = p.logs.size() - failures.size();
     cj["runs_with_faults"] = faulted;

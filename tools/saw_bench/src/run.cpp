@@ -10,6 +10,7 @@
 
 #include "bench/constant_feed.hpp"
 #include "bench/qemu_saw.hpp"
+#include "bench/speed_lag_truth.hpp"
 #include "bench/true_gain.hpp"
 #include "firmware/faults.hpp"
 #include "rig/simulated_saw.hpp"
@@ -75,6 +76,12 @@ bool parse_telemetry(const std::string& line, TraceRow& row) {
   double measure = 0.0;
   if (p < end && number(row.no_load_current_a) && number(measure)) {
     row.measure = static_cast<int>(measure);
+  }
+  // And the identified lags later still.
+  row.load_lag_s = 0.0;
+  row.speed_lag_s = 0.0;
+  if (p < end && !(number(row.load_lag_s) && number(row.speed_lag_s))) {
+    return false;
   }
   row.time_s = time_ms / 1000.0;
   return true;
@@ -189,6 +196,24 @@ std::optional<FirmwareValues> read_values(rig::VirtualSaw& saw) {
   return FirmwareValues{{v[0], v[1], v[2], v[3]}, v[4], {v[5], v[6]}, v[7], v[8]};
 }
 
+// The plant's true T_j and T_N, for what the firmware identifies of them: the speed
+// loop's measured on the plant with the PI the firmware is set to.
+bool judge_lags(rig::VirtualSaw& saw, RunResult& r) {
+  const auto gain = get_parameter(saw, "speed_pi_gain_a_per_rpm");
+  const auto integral = get_parameter(saw, "speed_pi_integral_time_s");
+  const auto k1 = get_parameter(saw, "feed_per_rpm_m_s");
+  if (!gain || !integral || !k1 || !(*k1 > 0.0)) {
+    return false;
+  }
+  const plant_sim::Sawmill& plant = saw.plant();
+  r.true_load_lag_s = plant.scenario().saw.load_time_constant_s;
+  const double entry_rpm = r.limits.entry_speed_m_min / 60.0 / *k1;
+  r.true_speed_lag_s =
+      true_speed_lag_s(plant.drive().parameters(), plant.moving_mass_kg(), {*gain, *integral},
+                       entry_rpm, plant.config().measurement.tach_filter_s);
+  return true;
+}
+
 // False (and r.error) at the first line the firmware refuses.
 bool send_all(rig::VirtualSaw& saw, const std::vector<std::string>& lines, RunResult& r) {
   for (const auto& line : lines) {
@@ -242,6 +267,10 @@ bool set_up(rig::VirtualSaw& saw, const plant_sim::Scenario& scenario, Controlle
   }
   gain = TrueGain::for_limit(saw.plant().saw(), *measure, r.limits.current_limit_a);
   r.limits.cut_limit_a = gain->cut_limit_a();
+  if (!judge_lags(saw, r)) {
+    r.error = "the firmware did not report its speed PI";
+    return false;
+  }
   std::vector<std::string> start;
   if (controller == Controller::constant_feed) {
     r.constant_feed_m_min = choose_feed(*values);
@@ -274,6 +303,8 @@ void record_step(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, Ru
     kj_estimate = row.kj_estimate_a_per_rpm;
     if (row.state == "cut") {
       r.identified_no_load_current_a = row.no_load_current_a;
+      r.identified_load_lag_s = row.load_lag_s;
+      r.identified_speed_lag_s = row.speed_lag_s;
     }
     if (keep_trace) {
       row.true_x_m = t.cut_position_m;

@@ -95,6 +95,7 @@ class Sawmill {
   void command(const ComputerCommands& commands) { commands_ = commands; }
   OperatorConsole& console() { return console_; }
   CarriageDrive& drive() { return drive_; }
+  const CarriageDrive& drive() const { return drive_; }
 
   // The operator rolls a new log onto the carriage (between cycles, at loading): its
   // profile and its mass replace the old one's.

@@ -32,6 +32,8 @@ struct TraceRow {
   std::uint32_t faults;
   double no_load_current_a;  // as the firmware tracks it (0 from a firmware without it)
   int measure;               // the load measure it used
+  double load_lag_s;         // T_j and T_N as it identified them (0 from one without)
+  double speed_lag_s;
   double true_x_m, true_feed_m_min, true_load_current_a, true_kj_a_per_rpm;
   double oracle_feed_m_min;  // the physical limit's feed at true_x_m (0 outside the log)
 };
@@ -70,6 +72,10 @@ struct RunResult {
   // the cut (its last telemetry line there).
   double identified_no_load_current_a = 0.0;
   double true_no_load_current_a = 0.0;
+  double identified_load_lag_s = 0.0;  // T_j: the saw's, at the rating
+  double true_load_lag_s = 0.0;
+  double identified_speed_lag_s = 0.0;  // T_N: the closed speed loop's 63 % time
+  double true_speed_lag_s = 0.0;
   // The entry's batch K_j (the estimator's first), and the plant's true gain in the
   // firmware's measure at the operating point (the current limit) where it was taken.
   double entry_batch_kj_a_per_rpm = 0.0;

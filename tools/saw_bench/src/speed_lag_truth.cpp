@@ -1,0 +1,56 @@
+#include "bench/speed_lag_truth.hpp"
+
+#include <cmath>
+
+#include "control/incremental_pi.hpp"
+
+namespace bench {
+namespace {
+
+constexpr double kPlantStepS = 0.0005;
+constexpr int kStepsPerTick = 10;  // the 5 ms speed loop
+constexpr double kSettleS = 2.0;
+constexpr double kMeasureS = 1.0;
+constexpr double kStepFraction = 0.1;
+constexpr double kLevel = 0.63;
+
+}  // namespace
+
+double true_speed_lag_s(const plant_sim::DriveParameters& drive, double moving_mass_kg,
+                        const SpeedPiGains& pi, double entry_speed_rpm, double tach_filter_s) {
+  plant_sim::CarriageDrive d(drive);
+  const double limit_a = drive.converter.current_limit_a;
+  control::IncrementalPi<double> speed_pi(
+      {pi.gain_a_per_rpm, pi.integral_time_s, kPlantStepS * kStepsPerTick, {-limit_a, limit_a}});
+  plant_sim::DriveTerminals t;
+  t.run_forward = true;
+  const double decay = std::exp(-kPlantStepS / tach_filter_s);
+  double tach_rpm = 0.0;
+  double reference_rpm = entry_speed_rpm;
+  const auto settle_steps = static_cast<long>(kSettleS / kPlantStepS);
+  const auto total_steps = settle_steps + static_cast<long>(kMeasureS / kPlantStepS);
+  double before_rpm = 0.0;
+  double previous = 0.0;
+  for (long k = 0; k < total_steps; ++k) {
+    if (k == settle_steps) {
+      before_rpm = d.state().speed_rpm;
+      reference_rpm = entry_speed_rpm * (1.0 + kStepFraction);
+    }
+    if (k % kStepsPerTick == 0) {
+      t.current_reference_a = speed_pi.step(reference_rpm - tach_rpm);
+    }
+    d.step(kPlantStepS, t, 0.0, moving_mass_kg);
+    tach_rpm = d.state().speed_rpm + (tach_rpm - d.state().speed_rpm) * decay;
+    if (k >= settle_steps) {
+      const double rise = (d.state().speed_rpm - before_rpm) / (entry_speed_rpm * kStepFraction);
+      if (rise >= kLevel) {
+        const double fraction = (kLevel - previous) / (rise - previous);
+        return (static_cast<double>(k - settle_steps) + fraction) * kPlantStepS;
+      }
+      previous = rise;
+    }
+  }
+  return 0.0;
+}
+
+}  // namespace bench
