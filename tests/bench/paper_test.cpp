@@ -76,12 +76,14 @@ TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
   ASSERT_GT(r.entry_true_kj_a_per_rpm, 0.0);
   EXPECT_NEAR(r.entry_batch_kj_a_per_rpm / r.entry_true_kj_a_per_rpm, 1.0, 0.10);
   // What it identified of the machine, against the plant's truth (docs/bench.md): T_N
-  // within 10 % (measured +5.5 %); T_j is the lag at the entry's light load, which the
-  // motor's torque curve makes shorter than at the rating (measured -18 %).
+  // within 10 % (measured +3.8 %). T_j within 10 % of the saw's lag for the entry's step
+  // (measured -1.5 %), which the motor's torque curve makes shorter than the T_j at the
+  // rating: 0.82 of it, measured.
   ASSERT_GT(r.true_speed_lag_s, 0.0);
   EXPECT_NEAR(r.identified_speed_lag_s / r.true_speed_lag_s, 1.0, 0.10);
   EXPECT_NE(r.identified_speed_lag_s, 0.03);  // not the nominal: an approach was fitted
-  ASSERT_GT(r.true_load_lag_s, 0.0);
+  ASSERT_GT(r.true_entry_lag_s, 0.0);
+  EXPECT_NEAR(r.identified_load_lag_s / r.true_entry_lag_s, 1.0, 0.10);
   EXPECT_NEAR(r.identified_load_lag_s / r.true_load_lag_s, 0.82, 0.08);
 }
 

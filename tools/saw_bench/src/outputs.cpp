@@ -123,6 +123,7 @@ nlohmann::json identified_json(const RunResult& r) {
           {"true_no_load_current_a", r.true_no_load_current_a},
           {"load_lag_s", r.identified_load_lag_s},
           {"true_load_lag_s", r.true_load_lag_s},
+          {"true_entry_lag_s", r.true_entry_lag_s},
           {"speed_lag_s", r.identified_speed_lag_s},
           {"true_speed_lag_s", r.true_speed_lag_s},
           {"entry_batch_kj_a_per_rpm", r.entry_batch_kj_a_per_rpm},

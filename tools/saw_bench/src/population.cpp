@@ -197,6 +197,8 @@ nlohmann::json identified_errors(const PopulationResult& p, std::size_t c, std::
       {"no_load_current_rel_error", &RunResult::identified_no_load_current_a,
        &RunResult::true_no_load_current_a},
       {"load_lag_rel_error", &RunResult::identified_load_lag_s, &RunResult::true_load_lag_s},
+      {"load_lag_rel_error_at_entry", &RunResult::identified_load_lag_s,
+       &RunResult::true_entry_lag_s},
       {"speed_lag_rel_error", &RunResult::identified_speed_lag_s, &RunResult::true_speed_lag_s}};
   nlohmann::json j;
   for (const Quantity& q : kQuantities) {

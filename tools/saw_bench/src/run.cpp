@@ -208,6 +208,8 @@ bool judge_lags(rig::VirtualSaw& saw, RunResult& r) {
   const plant_sim::Sawmill& plant = saw.plant();
   r.true_load_lag_s = plant.scenario().saw.load_time_constant_s;
   const double entry_rpm = r.limits.entry_speed_m_min / 60.0 / *k1;
+  r.true_entry_lag_s =
+      true_entry_lag_s(plant.scenario().saw, plant.log().kj_a_per_rpm(0.0) * entry_rpm);
   r.true_speed_lag_s =
       true_speed_lag_s(plant.drive().parameters(), plant.moving_mass_kg(), {*gain, *integral},
                        entry_rpm, plant.config().measurement.tach_filter_s);

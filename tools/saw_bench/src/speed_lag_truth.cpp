@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "control/incremental_pi.hpp"
+#include "plant_sim/saw_load.hpp"
 
 namespace bench {
 namespace {
@@ -49,6 +50,33 @@ double true_speed_lag_s(const plant_sim::DriveParameters& drive, double moving_m
       }
       previous = rise;
     }
+  }
+  return 0.0;
+}
+
+double true_entry_lag_s(const plant_sim::SawSpec& saw, double entry_cut_a) {
+  plant_sim::SawSpec smooth = saw;
+  smooth.ripple_fraction = 0.0;
+  plant_sim::SawWheels wheels;
+  wheels.weld_fraction = 0.0;
+  plant_sim::SawLoad idle(smooth, wheels);
+  if (!idle.induction() || !(entry_cut_a > 0.0)) {
+    return 0.0;
+  }
+  const auto settle_steps = static_cast<long>(kSettleS / kPlantStepS);
+  for (long k = 0; k < settle_steps; ++k) {
+    idle.step(kPlantStepS, 0.0);
+  }
+  const double from_a = idle.active_current_a();
+  const double to_a = idle.steady_active_a(entry_cut_a);
+  double previous = 0.0;
+  for (long k = 0; k < settle_steps; ++k) {
+    idle.step(kPlantStepS, entry_cut_a);
+    const double rise = (idle.active_current_a() - from_a) / (to_a - from_a);
+    if (rise >= kLevel) {
+      return (static_cast<double>(k) + (kLevel - previous) / (rise - previous)) * kPlantStepS;
+    }
+    previous = rise;
   }
   return 0.0;
 }

@@ -74,6 +74,7 @@ struct RunResult {
   double true_no_load_current_a = 0.0;
   double identified_load_lag_s = 0.0;  // T_j: the saw's, at the rating
   double true_load_lag_s = 0.0;
+  double true_entry_lag_s = 0.0;        // the saw's lag for the entry's step (speed_lag_truth.hpp)
   double identified_speed_lag_s = 0.0;  // T_N: the closed speed loop's 63 % time
   double true_speed_lag_s = 0.0;
   // The entry's batch K_j (the estimator's first), and the plant's true gain in the
