@@ -1,8 +1,9 @@
 # The production board, STM32F407 at 168 MHz. On the host: only the chip-independent
 # logic (clock, baud, timer and watchdog arithmetic, the flash store's sector mapping and
-# word merge, ADC timing and register packing, the register map, the boot line) for
-# tests/board_stm32f407. Cross-compiled: the register-level drivers and the image
-# saw-stm32f407 (.elf, .bin, .map, and split .bin files for st-flash).
+# word merge, ADC timing and register packing, the waveform ring's arithmetic, the
+# register map, the boot line) for tests/board_stm32f407. Cross-compiled: the
+# register-level drivers and the image saw-stm32f407 (.elf, .bin, .map, and split .bin
+# files for st-flash).
 add_library(stm32f407_logic STATIC src/board_checks.cpp src/boot_report.cpp)
 # registers.hpp names its addresses with board/cortex_m's mmio.hpp (a header only), on
 # the host too.
@@ -22,7 +23,8 @@ add_library(stm32f407 STATIC
   src/gpio.cpp
   src/timers.cpp
   src/usart.cpp
-  src/watchdog.cpp)
+  src/watchdog.cpp
+  src/waveform.cpp)
 target_link_libraries(stm32f407 PUBLIC stm32f407_logic cortex_m_runtime hal)
 saw_firmware_library(stm32f407)
 

@@ -43,6 +43,19 @@ TEST(Stm32f407Board, FixedFunctionPins) {
   }
 }
 
+TEST(Stm32f407Board, WaveformPinsReachAdc2) {
+  // PC3 is ADC123_IN13 and PC4 ADC12_IN14 (DS8626 pinout): both on ADC2, and apart from
+  // the 5 ms sampler's PC0..PC2 on ADC1.
+  const f4::AnalogPin inputs[] = {f4::kPhaseCurrentInput, f4::kPhaseVoltageInput};
+  for (const f4::AnalogPin& a : inputs) {
+    EXPECT_EQ(a.pin.port, f4::Port::c);
+    EXPECT_EQ(a.channel, 10U + a.pin.number);
+  }
+  EXPECT_EQ(f4::kPhaseCurrentInput.pin.number, 3U);
+  EXPECT_EQ(f4::kPhaseVoltageInput.pin.number, 4U);
+  EXPECT_LE(f4::kPhaseVoltageInput.channel, 15U);  // ADC12_IN0..15: on ADC2 as well
+}
+
 TEST(Stm32f407Board, PolaritiesMatchTheSimulatedBoard) {
   EXPECT_EQ(f4::kDriveForwardPin.polarity, sim::kDriveForwardPolarity);
   EXPECT_EQ(f4::kDriveReversePin.polarity, sim::kDriveReversePolarity);
@@ -75,6 +88,16 @@ TEST(Stm32f407Board, ScalingMatchesTheSimulatedBoard) {
   EXPECT_FLOAT_EQ(f4::kTachometerInput.scaling.to_physical(2048), 0.0F);
   EXPECT_FLOAT_EQ(f4::kArmatureCurrentInput.scaling.to_physical(0), -100.0F);
   EXPECT_EQ(f4::kDriveReferenceOutput.scaling.to_counts(0.0F), 2048U);
+}
+
+TEST(Stm32f407Board, WaveformMatchesTheSimulatedBoard) {
+  expect_same(f4::kPhaseCurrentInput.scaling, sim::kPhaseCurrentScaling);
+  expect_same(f4::kPhaseVoltageInput.scaling, sim::kPhaseVoltageScaling);
+  EXPECT_EQ(f4::kWaveformRateHz, sim::kWaveformRateHz);
+  EXPECT_EQ(f4::kWaveformRingPairs, sim::kWaveformRingSamples);
+  EXPECT_FLOAT_EQ(f4::kPhaseCurrentInput.scaling.to_physical(0), -300.0F);
+  EXPECT_FLOAT_EQ(f4::kPhaseVoltageInput.scaling.to_physical(0), -700.0F);
+  EXPECT_FLOAT_EQ(f4::kPhaseVoltageInput.scaling.to_physical(2048), 0.0F);
 }
 
 TEST(Stm32f407Board, DacBufferRangeIsAbout88Amps) {

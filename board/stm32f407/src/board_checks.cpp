@@ -2,6 +2,7 @@
 // preset: on the host this is the logic library the tests link, on the target it makes
 // sure the drivers and the checks agree.
 #include "board/stm32f407/board.hpp"
+#include "board/stm32f407/waveform_ring.hpp"
 
 namespace board::stm32f407 {
 namespace {
@@ -26,6 +27,13 @@ static_assert(iwdg_timeout_us(kWatchdog.value, kLsiMaxHz) >
 // The store's window: two equal sectors, clear of the boot sector and of the code.
 static_assert(!kParameterWindow.overlaps(kFlashBase, kBootRegionBytes));
 static_assert(!kParameterWindow.overlaps(kCodeBase, kFlashBytes - (kCodeBase - kFlashBase)));
+
+// The waveform ring: a read every 5 ms finds the writer 10 pairs on, well under the half
+// ring less one (31 pairs) within which the overrun rule never reports one falsely
+// (waveform_ring.hpp).
+static_assert(kSpeedLoopPeriod / kWaveformPeriod == 10);
+static_assert(kSpeedLoopPeriod / kWaveformPeriod <
+              static_cast<std::int64_t>(kWaveformRingPairs / 2U - 1U));
 
 }  // namespace
 }  // namespace board::stm32f407

@@ -1,9 +1,10 @@
 // The composition root of the production controller: clocks, then the drivers, then the
 // firmware on them. TIM2 runs the 5 ms loop and pends the 40 ms loop (TIM7's vector) on
 // every 8th tick; the IWDG guards both; USART2 is the operator link; flash sectors 1 and
-// 2 hold the parameters. Before the firmware starts, one boot line on the link says why the
-// chip reset, how the clock tree came up and which exception (if any) reset it
-// (boot_report.hpp). Everything is static: no heap.
+// 2 hold the parameters; ADC2, on TIM3's 2 kHz, samples the saw's phase current and
+// voltage into a DMA ring for the 5 ms loop's true-power measure. Before the firmware
+// starts, one boot line on the link says why the chip reset, how the clock tree came up
+// and which exception (if any) reset it (boot_report.hpp). Everything is static: no heap.
 #include <cstdint>
 #include <new>
 
@@ -19,6 +20,7 @@
 #include "board/stm32f407/timers.hpp"
 #include "board/stm32f407/usart.hpp"
 #include "board/stm32f407/watchdog.hpp"
+#include "board/stm32f407/waveform.hpp"
 #include "firmware/firmware.hpp"
 
 namespace {
@@ -47,7 +49,10 @@ struct RetainedLog {
 constexpr firmware::Scaling kFirmwareScaling{.saw_current = kSawCurrentInput.scaling,
                                              .tachometer = kTachometerInput.scaling,
                                              .armature_current = kArmatureCurrentInput.scaling,
-                                             .drive_reference = kDriveReferenceOutput.scaling};
+                                             .drive_reference = kDriveReferenceOutput.scaling,
+                                             .phase_current = kPhaseCurrentInput.scaling,
+                                             .phase_voltage = kPhaseVoltageInput.scaling,
+                                             .waveform_rate_hz = kWaveformRateHz};
 
 // NOLINTBEGIN(cppcoreguidelines-avoid-non-const-global-variables): the board's parts
 // live for the program and the vector table reaches them.
@@ -55,6 +60,7 @@ constexpr firmware::Scaling kFirmwareScaling{.saw_current = kSawCurrentInput.sca
 PendedTimer load_timer;
 LoopTimer speed_timer(load_timer);
 MicrosecondClock clock;
+WaveformSampler waveform(clock);
 LinkRxRing link_rx;
 LinkTxRing link_tx;
 Usart link(link_rx, link_tx);
@@ -168,6 +174,13 @@ void start_inputs(GpioInput (&inputs)[8]) {
                               reg::dbgmcu::kTim2Stop | reg::dbgmcu::kTim5Stop);
 }
 
+// The converters, once the clock runs: the samplers tell stale data by it.
+void start_converters(AdcSampler& sampler, DacOutput& drive_reference) {
+  sampler.start();
+  drive_reference.start();
+  waveform.start();
+}
+
 }  // namespace
 
 extern "C" int saw_main() {
@@ -195,8 +208,7 @@ extern "C" int saw_main() {
   static AdcSampler sampler(clock);
   static AdcInput adc[3] = {AdcInput(sampler, 0), AdcInput(sampler, 1), AdcInput(sampler, 2)};
   static DacOutput drive_reference;
-  sampler.start();
-  drive_reference.start();
+  start_converters(sampler, drive_reference);
   static IndependentWatchdog watchdog;
   static FlashParameterStore store(clock, watchdog);
 
@@ -221,7 +233,8 @@ extern "C" int saw_main() {
                                .load_timer = load_timer,
                                .link = link,
                                .watchdog = watchdog,
-                               .store = store};
+                               .store = store,
+                               .waveform = &waveform};
   static firmware::Firmware fw(io, kFirmwareScaling, production_log(lost_ram));
   if (fw.start() != hal::Status::ok) {
     park(outputs);

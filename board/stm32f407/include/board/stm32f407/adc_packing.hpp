@@ -1,5 +1,6 @@
-// The ADC1 register values the sampler programs, packed from channel numbers and sample
-// time codes: the injected sequence (ADC_JSQR) and the sample times (ADC_SMPR1/2). Pure
+// The ADC register values the samplers program, packed from channel numbers and sample
+// time codes: the injected sequence (ADC_JSQR), the regular sequence (ADC_SQR1..3) and
+// the sample times (ADC_SMPR1/2). Pure
 // constexpr, so the driver's values are computed at compile time and the host tests
 // check the packing against RM0090's field layout.
 #pragma once
@@ -32,6 +33,36 @@ constexpr hal::Result<std::uint32_t> adc_jsqr(const std::uint8_t* channels, std:
     jsqr |= static_cast<std::uint32_t>(channels[i]) << (reg::adc::kJsqrSlotBits * slot);
   }
   return {jsqr, hal::Status::ok};
+}
+
+// ADC_SQR1..3 (RM0090 13.13.9 .. 13.13.11): L [23:20] of SQR1 is the number of
+// conversions less one; rank r (1..16) is five bits in SQR3 for ranks 1..6, SQR2 for
+// 7..12, SQR1 for 13..16, from bit 0. Refuses no channel, more than 16, or one beyond 18.
+struct AdcRegularSequence {
+  std::uint32_t sqr1;
+  std::uint32_t sqr2;
+  std::uint32_t sqr3;
+};
+
+constexpr hal::Result<AdcRegularSequence> adc_regular_sequence(const std::uint8_t* channels,
+                                                               std::size_t count) {
+  if (channels == nullptr || count == 0U || count > reg::adc::kMaxRegularChannels) {
+    return {{0U, 0U, 0U}, hal::Status::out_of_range};
+  }
+  AdcRegularSequence s{static_cast<std::uint32_t>(count - 1U) << reg::adc::kSqr1LShift, 0U, 0U};
+  for (std::size_t i = 0; i < count; ++i) {
+    if (channels[i] > reg::adc::kMaxChannel) {
+      return {{0U, 0U, 0U}, hal::Status::out_of_range};
+    }
+    const auto slot = static_cast<unsigned>(i % reg::adc::kSqrSlotsPerReg);
+    const std::uint32_t field = static_cast<std::uint32_t>(channels[i])
+                                << (reg::adc::kSqrSlotBits * slot);
+    std::uint32_t& sqr = i < reg::adc::kSqrSlotsPerReg        ? s.sqr3
+                         : i < 2U * reg::adc::kSqrSlotsPerReg ? s.sqr2
+                                                              : s.sqr1;
+    sqr |= field;
+  }
+  return {s, hal::Status::ok};
 }
 
 // ADC_SMPR1 holds channels 10..18, ADC_SMPR2 channels 0..9, three bits per channel from

@@ -103,7 +103,7 @@ inline constexpr hal::Counts kConverterMaxCounts = 4095;  // 12-bit ADC and DAC
 
 struct AnalogPin {
   Pin pin;               // polarity unused
-  std::uint8_t channel;  // ADC1 channel (ADC123_INx), or DAC channel
+  std::uint8_t channel;  // ADC channel (the x of ADC123_INx or ADC12_INx), or DAC channel
   hal::AnalogScaling scaling;
 };
 // ADC1 injected group, converted in this order into JDR1..JDR3. The 0..3.3 V inputs come
@@ -149,6 +149,43 @@ static_assert(kAdcSample.ok(), "a sample time long enough for the source");
 static_assert(adc_sequence_ns(kAdcHz, kAdcSample.value, 3U) < kAdcLeadUs * 1000U,
               "the three conversions finish before the tick reads them");
 
+// --- Waveform converter: ADC2's regular group, triggered by TIM3, DMA2 into a ring ----
+// The saw motor's phase current (CT and burden) and phase voltage (divider), through the
+// same 10 kOhm anti-alias stage as the other inputs, converted as a pair at 2 kHz: 40
+// pairs a 50 Hz cycle. Ranges as the simulated board's: +-300 A and +-700 V peak (the
+// 381 V phase's peak is 539 V).
+inline constexpr AnalogPin kPhaseCurrentInput{{Port::c, 3U, hal::Polarity::active_high},
+                                              13U,  // ADC123_IN13, rank 1
+                                              hal::bipolar(300.0F, kConverterMaxCounts)};
+inline constexpr AnalogPin kPhaseVoltageInput{{Port::c, 4U, hal::Polarity::active_high},
+                                              14U,  // ADC12_IN14, rank 2
+                                              hal::bipolar(700.0F, kConverterMaxCounts)};
+inline constexpr std::uint32_t kWaveformRateHz = 2000U;
+inline constexpr hal::Duration kWaveformPeriod =
+    hal::Duration::microseconds(1000000 / static_cast<std::int64_t>(kWaveformRateHz));
+static_assert(kWaveformPeriod * kWaveformRateHz == hal::Duration::seconds(1),
+              "the period is whole microseconds");
+// 64 pairs: 32 ms of samples, drained by every 5 ms tick (10 pairs a tick). Reads may be
+// up to 15 ms apart without a false overrun: beyond half a ring the DMA's half- and
+// full-transfer flags no longer tell one pass of the writer from two (waveform_ring.hpp).
+inline constexpr std::uint32_t kWaveformRingPairs = 64U;
+// TIM3 (APB1, 84 MHz, 16 bits) counts at the timer clock, PSC 0, ARR 41999: exactly
+// 500 us. Its update event is TRGO, which starts the pair's conversions.
+inline constexpr hal::Result<TimerSetting> kWaveformTimer =
+    periodic_timer(kApb1TimerHz, kApb1TimerHz, kWaveformPeriod.count_us(), 16U);
+static_assert(kWaveformTimer.ok() && kWaveformTimer.value.psc == 0U &&
+              kWaveformTimer.value.arr == 41999U);
+static_assert(timer_period_ns(kApb1TimerHz, kWaveformTimer.value) == 500000U);
+// RM0090 table 43: ADC2's requests are DMA2 channel 1, on stream 2 or 3.
+inline constexpr unsigned kWaveformDmaStream = 2U;
+inline constexpr std::uint32_t kWaveformDmaChannel = 1U;
+// ADC2 converts the two in turn, so the voltage is sampled one conversion (1.9 us) after
+// the current: 0.03 degrees of a 50 Hz cycle, 0.2 % of the active current at the idling
+// saw's 0.3 power factor. The pair takes 3.8 us, under 1 % of the period.
+static_assert(adc_sequence_ns(kAdcHz, kAdcSample.value, 1U) < 2000U);
+static_assert(adc_sequence_ns(kAdcHz, kAdcSample.value, 2U) <
+              static_cast<std::uint32_t>(kWaveformPeriod.count_us()) * 1000U / 100U);
+
 // --- Operator link: USART2, TX PA2, RX PA3, alternate function 7 --------------------
 inline constexpr Pin kLinkTxPin{Port::a, 2U, hal::Polarity::active_high};
 inline constexpr Pin kLinkRxPin{Port::a, 3U, hal::Polarity::active_high};
@@ -184,6 +221,8 @@ inline constexpr Pin kUsedPins[] = {
     kSawCurrentInput.pin,
     kTachometerInput.pin,
     kArmatureCurrentInput.pin,
+    kPhaseCurrentInput.pin,
+    kPhaseVoltageInput.pin,
     kDriveReferenceOutput.pin,
     kLinkTxPin,
     kLinkRxPin,

@@ -39,12 +39,15 @@ inline constexpr unsigned kCfgrPpre2Shift = 13U;
 inline constexpr std::uint32_t kCfgrBusDividersMask = 0xFCF0U;  // HPRE, PPRE1, PPRE2
 inline constexpr std::uint32_t kSwHsi = 0U;
 inline constexpr std::uint32_t kSwPll = 2U;
+inline constexpr std::uint32_t kAhb1Dma2 = bit(22U);
 inline constexpr std::uint32_t kApb1Tim2 = bit(0U);
+inline constexpr std::uint32_t kApb1Tim3 = bit(1U);
 inline constexpr std::uint32_t kApb1Tim5 = bit(3U);
 inline constexpr std::uint32_t kApb1Usart2 = bit(17U);
 inline constexpr std::uint32_t kApb1Pwr = bit(28U);
 inline constexpr std::uint32_t kApb1Dac = bit(29U);
 inline constexpr std::uint32_t kApb2Adc1 = bit(8U);
+inline constexpr std::uint32_t kApb2Adc2 = bit(9U);
 inline constexpr std::uint32_t kCsrLsion = bit(0U);
 inline constexpr std::uint32_t kCsrRmvf = bit(24U);
 inline constexpr std::uint32_t kCsrBorrstf = bit(25U);
@@ -118,6 +121,7 @@ inline constexpr std::uint32_t kSpeedMedium = 1U;
 // --- General-purpose timers TIM2..TIM5 (RM0090 18.4) --------------------------------
 namespace tim {
 inline constexpr Address kTim2 = 0x40000000U;
+inline constexpr Address kTim3 = 0x40000400U;
 inline constexpr Address kTim5 = 0x40000C00U;
 inline constexpr Address kCr1 = 0x00U;
 inline constexpr Address kCr2 = 0x04U;
@@ -133,6 +137,7 @@ inline constexpr std::uint32_t kCr1Cen = bit(0U);
 inline constexpr std::uint32_t kCr1Urs = bit(2U);  // only overflow raises the update flag
 inline constexpr std::uint32_t kCr1Arpe = bit(7U);
 inline constexpr unsigned kCr2MmsShift = 4U;
+inline constexpr std::uint32_t kMmsUpdate = 2U;  // TRGO = the update event
 inline constexpr std::uint32_t kMmsOc1ref = 4U;  // TRGO = OC1REF
 inline constexpr std::uint32_t kDierUie = bit(0U);
 inline constexpr std::uint32_t kSrUif = bit(0U);
@@ -165,7 +170,78 @@ inline constexpr unsigned kJsqrSlotBits = 5U;  // JSQ1 [4:0] .. JSQ4 [19:15]
 inline constexpr unsigned kSmprBits = 3U;      // SMPx, ten channels to a register
 inline constexpr std::uint32_t kMaxChannel = 18U;
 inline constexpr unsigned kCcrAdcpreShift = 16U;
+// The regular group, which the waveform converter (ADC2) uses.
+inline constexpr std::uint32_t kSrOvr = bit(5U);
+inline constexpr std::uint32_t kCr2Dma = bit(8U);
+inline constexpr std::uint32_t kCr2Dds = bit(9U);  // DMA requests go on after the last item
+inline constexpr unsigned kCr2ExtselShift = 24U;
+inline constexpr std::uint32_t kExtselTim3Trgo = 8U;
+inline constexpr unsigned kCr2ExtenShift = 28U;
+inline constexpr std::uint32_t kExtenRising = 1U;
+inline constexpr unsigned kSqr1LShift = 20U;     // L [23:20]: conversions less one
+inline constexpr unsigned kSqrSlotBits = 5U;     // SQ1 [4:0] of SQR3 .. SQ16 [19:15] of SQR1
+inline constexpr unsigned kSqrSlotsPerReg = 6U;  // SQR3: SQ1..6, SQR2: SQ7..12, SQR1: SQ13..16
+inline constexpr std::uint32_t kMaxRegularChannels = 16U;
 }  // namespace adc
+
+// --- ADC2: ADC1's register layout, 0x100 on (RM0090 13.13, the ADC register map) ----
+namespace adc2 {
+inline constexpr Address kBase = 0x40012100U;
+inline constexpr Address kSr = kBase + 0x00U;
+inline constexpr Address kCr1 = kBase + 0x04U;
+inline constexpr Address kCr2 = kBase + 0x08U;
+inline constexpr Address kSmpr1 = kBase + 0x0CU;
+inline constexpr Address kSmpr2 = kBase + 0x10U;
+inline constexpr Address kSqr1 = kBase + 0x2CU;
+inline constexpr Address kSqr2 = kBase + 0x30U;
+inline constexpr Address kSqr3 = kBase + 0x34U;
+inline constexpr Address kDr = kBase + 0x4CU;
+}  // namespace adc2
+
+// --- DMA2 (RM0090 10.5): eight streams, 0x18 apart from 0x10 -------------------------
+namespace dma {
+inline constexpr Address kDma2 = 0x40026400U;
+inline constexpr Address kLisr = kDma2 + 0x00U;   // streams 0..3
+inline constexpr Address kHisr = kDma2 + 0x04U;   // streams 4..7
+inline constexpr Address kLifcr = kDma2 + 0x08U;  // write 1 to clear
+inline constexpr Address kHifcr = kDma2 + 0x0CU;
+inline constexpr unsigned kStreams = 8U;
+constexpr Address stream(unsigned n) {
+  return kDma2 + 0x10U + 0x18U * n;
+}
+inline constexpr Address kSxCr = 0x00U;
+inline constexpr Address kSxNdtr = 0x04U;
+inline constexpr Address kSxPar = 0x08U;
+inline constexpr Address kSxM0ar = 0x0CU;
+// A stream's five flags, in the same places in each six-bit group: streams 0 and 4 at
+// bit 0, 1 and 5 at 6, 2 and 6 at 16, 3 and 7 at 22 (LISR/HISR, LIFCR/HIFCR alike).
+constexpr unsigned flag_shift(unsigned n) {
+  return 6U * (n % 2U) + 16U * ((n / 2U) % 2U);
+}
+constexpr Address status(unsigned n) {
+  return n < 4U ? kLisr : kHisr;
+}
+constexpr Address flag_clear(unsigned n) {
+  return n < 4U ? kLifcr : kHifcr;
+}
+inline constexpr std::uint32_t kFlagFe = bit(0U);   // FIFO error (not used: direct mode)
+inline constexpr std::uint32_t kFlagDme = bit(2U);  // direct mode error: an item came too soon
+inline constexpr std::uint32_t kFlagTe = bit(3U);   // transfer error: the stream stopped
+inline constexpr std::uint32_t kFlagHt = bit(4U);   // half the items transferred
+inline constexpr std::uint32_t kFlagTc = bit(5U);   // all of them (circular: the wrap)
+inline constexpr std::uint32_t kFlagsAll = kFlagFe | kFlagDme | kFlagTe | kFlagHt | kFlagTc;
+inline constexpr std::uint32_t kCrEn = bit(0U);
+inline constexpr std::uint32_t kCrCirc = bit(8U);
+inline constexpr std::uint32_t kCrMinc = bit(10U);
+inline constexpr unsigned kCrPsizeShift = 11U;
+inline constexpr unsigned kCrMsizeShift = 13U;
+inline constexpr unsigned kCrPlShift = 16U;
+inline constexpr unsigned kCrChselShift = 25U;
+inline constexpr std::uint32_t kSizeHalfWord = 1U;
+inline constexpr std::uint32_t kPriorityHigh = 2U;
+inline constexpr std::uint32_t kMaxChannel = 7U;
+inline constexpr std::uint32_t kMaxItems = 0xFFFFU;  // NDTR is 16 bits
+}  // namespace dma
 
 // --- DAC (RM0090 14.5) --------------------------------------------------------------
 namespace dac {
@@ -215,6 +291,7 @@ inline constexpr std::uint32_t kRlrMask = 0xFFFU;
 namespace dbgmcu {
 inline constexpr Address kApb1Fz = 0xE0042008U;
 inline constexpr std::uint32_t kTim2Stop = bit(0U);
+inline constexpr std::uint32_t kTim3Stop = bit(1U);
 inline constexpr std::uint32_t kTim5Stop = bit(3U);
 inline constexpr std::uint32_t kIwdgStop = bit(12U);
 }  // namespace dbgmcu
