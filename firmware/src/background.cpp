@@ -23,6 +23,7 @@ void Background::drain_records() {
       send_telemetry(t, tx_);
     }
   }
+  parameters_.adopt_lags(latest_record_.load_lag_s, latest_record_.speed_lag_s);
   BoardRecord b{};
   while (ends_.boards.pop(b)) {
     log_.append(b);

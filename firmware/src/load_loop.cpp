@@ -45,6 +45,7 @@ void FeedControl::set_limits(const Config& c) {
 
 [[gnu::always_inline]] inline void FeedControl::step_cut(const TickWindow& w, const LoadSample& s,
                                                          const Config& c, float estimate,
+                                                         float kj_before,
                                                          control::SelfTuner<float>& tuner) {
   const float error = s.setpoint_a - s.load_current_a;
   if (s.previous != CycleState::cut) {
@@ -62,15 +63,43 @@ void FeedControl::set_limits(const Config& c) {
     pid_.switch_in(feed_rpm_, error);
   } else {
     feed_rpm_ = pid_.step(error, coefficients_);
+    back_off(s, c, error, kj_before, estimate);
+  }
+}
+
+// The fast back-off (control/load_back_off.hpp) takes the feed from the PID through a
+// knot, and the PID continues from where it leaves it. Not in monitor-only mode, whose
+// feed is the operator's.
+[[gnu::always_inline]] inline void FeedControl::back_off(const LoadSample& s, const Config& c,
+                                                         float error, float kj_before, float kj) {
+  if (s.previous != CycleState::cut) {
+    back_off_.reset();
+  }
+  if (!(c.backoff_margin > 0.0F)) {
+    return;
+  }
+  const control::BackOffDecision<float> d =
+      back_off_.step({s.load_current_a, s.setpoint_a, s.speed_rpm, kj_before, kj, s.load_lag_s, kDt,
+                      c.backoff_margin,
+                      estimator_.health().status == identification::EstimatorStatus::ok ||
+                          estimator_.health().status == identification::EstimatorStatus::clamped});
+  if (d.engaged) {
+    pid_.switch_in(d.feed_rpm, error);
+    feed_rpm_ = pid_.output();
   }
 }
 
 void FeedControl::step(const TickWindow& w, const LoadSample& s, const Config& c,
                        control::SelfTuner<float>& tuner) {
   if (s.state == CycleState::entry && s.previous != CycleState::entry) {
-    estimator_ = identification::KjEstimator<float>(estimator_config(c));
+    identification::KjEstimatorConfig<float> e = estimator_config(c);
+    if (c.identify_lags) {
+      e.load_time_constant_s = s.load_lag_s;  // as identified at the entries before
+    }
+    estimator_ = identification::KjEstimator<float>(e);
   }
   float estimate = estimator_.kj_a_per_rpm();
+  const float kj_before = estimate;
   if (s.state == CycleState::entry || s.state == CycleState::cut) {
     estimator_.update({s.load_current_a, s.speed_rpm}, {w.cutting, w.saturated});
     estimate = seams::estimate_in_use(estimator_.kj_a_per_rpm());
@@ -79,7 +108,7 @@ void FeedControl::step(const TickWindow& w, const LoadSample& s, const Config& c
   // an FPU fault): it is never used, and the supervisor hands over to the backup.
   estimate_invalid_ = !control::is_finite(estimate) || !(estimate > 0.0F);
   if (s.state == CycleState::cut) {
-    step_cut(w, s, c, estimate, tuner);
+    step_cut(w, s, c, estimate, kj_before, tuner);
   } else if (s.state == CycleState::entry) {
     step_entry(s, c, estimate);
   } else {
@@ -134,7 +163,7 @@ void LoadLoop::start() {
   machine_.start(config_);
   reading_ = {0.0F, config_.current_setpoint_a, identification::LoadMeasure::linearised,
               config_.no_load_current_a};
-  ends_.load.publish({0.0F, false, false, false, 0U, 0U});
+  ends_.load.publish({0.0F, false, false, false, 0U, 0U, 0.0F});
 }
 
 [[gnu::always_inline]] inline void LoadLoop::adopt_config() {
@@ -166,6 +195,7 @@ void LoadLoop::start() {
   out.cutting_current = s.load_current_a > kSeenShare * setpoint;
   out.slow_causes = causes;
   out.window = w.number;
+  out.cut_braking_m_s2 = machine_.braking_m_s2(config_);
   return out;
 }
 
@@ -219,8 +249,12 @@ void LoadLoop::tick() {
   speed /= static_cast<float>(kTicksPerWindow);
   const LoadMeter::Reading m = meter_.measure(w, saw, config_);
   reading_ = m;
-  const LoadSample s{w.state, previous_state_, m.load_a, speed,
-                     after_override(m.setpoint_a, config_)};
+  const LoadSample s{w.state,
+                     previous_state_,
+                     m.load_a,
+                     speed,
+                     after_override(m.setpoint_a, config_),
+                     machine_.lags().load_lag_s};
   feed_.step(w, s, config_, ends_.tuner.active());
   machine_.observe(w, m.load_a, speed, config_);
   causes |= supervise(w);

@@ -34,6 +34,14 @@ float averaged(float estimate, float fit, std::uint32_t fits) {
 
 }  // namespace
 
+float MachineIdentifier::braking_m_s2(const Config& c) const {
+  if (lags_.speed_fits == 0U) {
+    return 0.0F;
+  }
+  return (1.0F - kBrakingReserve) * lags_.acceleration_rpm_per_s_per_a *
+         c.armature_current_limit_a * c.feed_per_rpm_m_s;
+}
+
 void MachineIdentifier::start(const Config& c) {
   lags_ = {c.load_time_constant_s,  c.speed_loop_time_constant_s, 0.0F, 0U, 0U,
            FitStatus::too_few_rows, FitStatus::too_few_rows};

@@ -26,13 +26,45 @@ std::uint32_t Parameters::start() {
   if (loaded.other_copy_damaged) {
     faults |= bit(Fault::parameter_copy_damaged);  // no silent loss of redundancy
   }
-  if (ends_.tuners.rebuild(tuner_config(config_)) != control::TunerError::none) {
+  if (ends_.tuners.rebuild(tuner_for(config_)) != control::TunerError::none) {
     config_ = Config{};
     faults |= bit(Fault::parameters_defaulted);
-    ends_.tuners.rebuild(tuner_config(config_));
+    ends_.tuners.rebuild(tuner_for(config_));
   }
   publish();
   return faults;
+}
+
+control::SelfTunerConfig<float> Parameters::tuner_for(const Config& c) const {
+  Config effective = c;
+  if (c.identify_lags && identified_load_lag_s_ > 0.0F) {
+    effective.load_time_constant_s = identified_load_lag_s_;
+    effective.speed_loop_time_constant_s = identified_speed_lag_s_;
+  }
+  return tuner_config(effective);
+}
+
+void Parameters::adopt_lags(float load_lag_s, float speed_lag_s) {
+  if (!config_.identify_lags || !(load_lag_s > 0.0F) || !(speed_lag_s > 0.0F)) {
+    return;
+  }
+  const float built_load_s =
+      identified_load_lag_s_ > 0.0F ? identified_load_lag_s_ : config_.load_time_constant_s;
+  const float built_speed_s =
+      identified_speed_lag_s_ > 0.0F ? identified_speed_lag_s_ : config_.speed_loop_time_constant_s;
+  const auto moved = [](float now, float built) {
+    return control::abs(now - built) > kLagChange * built;
+  };
+  if (!moved(load_lag_s, built_load_s) && !moved(speed_lag_s, built_speed_s)) {
+    return;
+  }
+  Config effective = config_;
+  effective.load_time_constant_s = load_lag_s;
+  effective.speed_loop_time_constant_s = speed_lag_s;
+  if (ends_.tuners.rebuild(tuner_config(effective)) == control::TunerError::none) {
+    identified_load_lag_s_ = load_lag_s;
+    identified_speed_lag_s_ = speed_lag_s;
+  }
 }
 
 void Parameters::publish() {
@@ -95,7 +127,7 @@ void Parameters::set(const char* name, std::size_t name_length, const char* valu
   // The same value again needs no rebuild: the table in use is already built for it.
   // Only a table that builds replaces the one in use.
   if (p.takes == Takes::retune && p.field.word(candidate) != p.field.word(config_) &&
-      ends_.tuners.rebuild(tuner_config(candidate)) != control::TunerError::none) {
+      ends_.tuners.rebuild(tuner_for(candidate)) != control::TunerError::none) {
     tx.error(ErrorCode::out_of_range, "the tuner cannot be built with that value");
     return;
   }
@@ -126,7 +158,7 @@ void Parameters::save(CycleState state, LinkTransmitter& tx) {
 }
 
 void Parameters::defaults(LinkTransmitter& tx) {
-  ends_.tuners.rebuild(tuner_config(Config{}));
+  ends_.tuners.rebuild(tuner_for(Config{}));
   config_ = Config{};
   publish();
   tx.ok("defaults");

@@ -121,6 +121,7 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
                        .tail = in.tail,
                        .cut_feed_rpm = load_.feed_rpm,
                        .estimator_ready = load_.estimator_ready,
+                       .cut_braking_m_s2 = load_.cut_braking_m_s2,
                        .current_gone = load_.current_gone,
                        .cutting_current = load_.cutting_current,
                        .reaction = faults.worst(),

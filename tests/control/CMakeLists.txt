@@ -13,3 +13,4 @@ saw_add_test(self_tuner_test SOURCES self_tuner_test.cpp LIBS control control_te
 saw_add_test(incremental_pid_test SOURCES incremental_pid_test.cpp LIBS control)
 saw_add_test(speed_loop_test SOURCES speed_loop_test.cpp LIBS control)
 saw_add_test(guards_test SOURCES guards_test.cpp LIBS control)
+saw_add_test(load_back_off_test SOURCES load_back_off_test.cpp LIBS control)

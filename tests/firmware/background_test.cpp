@@ -229,6 +229,33 @@ TEST_F(ParametersTest, ARetuneBuildsTheSpareAndOnlyAGoodOneSwapsIn) {
   EXPECT_EQ(&boxes_.tuners.user().active(), after) << "the same value needs no rebuild";
 }
 
+TEST_F(ParametersTest, TheTunerTakesTheIdentifiedLagsOnceTheyMove) {
+  parameters_.start();
+  const firmware::Config nominal;
+  control::SelfTuner<float>* before = &boxes_.tuners.user().active();
+  // What the 40 ms loop reports before any fit: the nominal values, no rebuild.
+  parameters_.adopt_lags(nominal.load_time_constant_s, nominal.speed_loop_time_constant_s);
+  EXPECT_EQ(&boxes_.tuners.user().active(), before);
+  // A fit 1 % off is no change worth a rebuild; 20 % is.
+  parameters_.adopt_lags(nominal.load_time_constant_s * 1.01F, nominal.speed_loop_time_constant_s);
+  EXPECT_EQ(&boxes_.tuners.user().active(), before);
+  parameters_.adopt_lags(0.12F, 0.025F);
+  control::SelfTuner<float>& after = boxes_.tuners.user().active();
+  ASSERT_NE(&after, before);
+  EXPECT_FLOAT_EQ(after.config().load_time_constant_s, 0.12F);
+  EXPECT_FLOAT_EQ(after.config().speed_loop_time_constant_s, 0.025F);
+  // A retune the operator makes keeps the identified lags.
+  EXPECT_EQ(set("control_weight", "0.5"), "OK control_weight=0.5");
+  EXPECT_FLOAT_EQ(boxes_.tuners.user().active().config().load_time_constant_s, 0.12F);
+  // With identification off the configured lags are back in the table.
+  EXPECT_EQ(set("identify_lags", "0"), "OK identify_lags=0");
+  EXPECT_FLOAT_EQ(boxes_.tuners.user().active().config().load_time_constant_s,
+                  nominal.load_time_constant_s);
+  parameters_.adopt_lags(0.2F, 0.04F);
+  EXPECT_FLOAT_EQ(boxes_.tuners.user().active().config().load_time_constant_s,
+                  nominal.load_time_constant_s);
+}
+
 TEST_F(ParametersTest, SavesOnlyAtRestAndMarksTheSave) {
   parameters_.start();
   parameters_.save(CycleState::cut, tx_);

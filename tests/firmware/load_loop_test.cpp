@@ -27,6 +27,7 @@ control::SelfTuner<float> tuner() {
 // The setpoint as LoadLoop hands it over, in the load measure: at the rated current the
 // measure reads the operator's setpoint itself.
 const float kSetpoint = kConfig.current_setpoint_a;
+const float kLagS = kConfig.load_time_constant_s;
 
 TickWindow window(CycleState state, float reference_rpm, bool cutting = true) {
   TickWindow w{};
@@ -40,7 +41,7 @@ TEST(FeedControl, OutsideTheCutTheFeedIsTheCarriagesReference) {
   FeedControl f;
   auto t = tuner();
   f.step(window(CycleState::approach, 300.0F, false),
-         {CycleState::approach, CycleState::idle, 0.0F, 300.0F, kSetpoint}, kConfig, t);
+         {CycleState::approach, CycleState::idle, 0.0F, 300.0F, kSetpoint, kLagS}, kConfig, t);
   EXPECT_FLOAT_EQ(f.feed_rpm(), 300.0F);
 }
 
@@ -49,19 +50,19 @@ TEST(FeedControl, TheEntryGuardHoldsTheEntryFeedUnlessItOverloads) {
   auto t = tuner();
   const float entry = firmware::entry_rpm(kConfig);
   f.step(window(CycleState::entry, entry),
-         {CycleState::entry, CycleState::approach, 5.0F, entry, kSetpoint}, kConfig, t);
+         {CycleState::entry, CycleState::approach, 5.0F, entry, kSetpoint, kLagS}, kConfig, t);
   EXPECT_FLOAT_EQ(f.feed_rpm(), entry);
   // Twice the setpoint at the face: the feed in proportion, before any estimate.
-  f.step(
-      window(CycleState::entry, entry),
-      {CycleState::entry, CycleState::entry, 2.0F * kConfig.current_setpoint_a, entry, kSetpoint},
-      kConfig, t);
+  f.step(window(CycleState::entry, entry),
+         {CycleState::entry, CycleState::entry, 2.0F * kConfig.current_setpoint_a, entry, kSetpoint,
+          kLagS},
+         kConfig, t);
   EXPECT_FLOAT_EQ(f.feed_rpm(), entry / 2.0F);
   // Never below the creep feed.
-  f.step(
-      window(CycleState::entry, entry),
-      {CycleState::entry, CycleState::entry, 100.0F * kConfig.current_setpoint_a, entry, kSetpoint},
-      kConfig, t);
+  f.step(window(CycleState::entry, entry),
+         {CycleState::entry, CycleState::entry, 100.0F * kConfig.current_setpoint_a, entry,
+          kSetpoint, kLagS},
+         kConfig, t);
   EXPECT_FLOAT_EQ(f.feed_rpm(),
                   firmware::rpm_from_m_min(kConfig.creep_feed_m_min, kConfig.feed_per_rpm_m_s));
 }
@@ -73,17 +74,17 @@ TEST(FeedControl, TheCutStartsBumplesslyFromTheCarriagesFeed) {
   for (int i = 0; i < 12; ++i) {
     f.step(window(CycleState::entry, entry),
            {CycleState::entry, i == 0 ? CycleState::approach : CycleState::entry, 4.0F, entry,
-            kSetpoint},
+            kSetpoint, kLagS},
            kConfig, t);
   }
   // At the setpoint exactly, the first step of the PID keeps the feed it took over.
   f.step(window(CycleState::cut, entry),
-         {CycleState::cut, CycleState::entry, kConfig.current_setpoint_a, entry, kSetpoint},
+         {CycleState::cut, CycleState::entry, kConfig.current_setpoint_a, entry, kSetpoint, kLagS},
          kConfig, t);
   EXPECT_NEAR(f.feed_rpm(), entry, 1e-3F);
   // Under the setpoint the feed rises, at most at its rise rate.
-  f.step(window(CycleState::cut, entry), {CycleState::cut, CycleState::cut, 5.0F, entry, kSetpoint},
-         kConfig, t);
+  f.step(window(CycleState::cut, entry),
+         {CycleState::cut, CycleState::cut, 5.0F, entry, kSetpoint, kLagS}, kConfig, t);
   EXPECT_GT(f.feed_rpm(), entry);
   EXPECT_LE(f.feed_rpm() - entry, firmware::feed_limits(kConfig).max_rise + 1e-3F);
 }
@@ -94,7 +95,7 @@ TEST(FeedControl, AMonitoredCutHoldsTheMonitorFeed) {
   FeedControl f;
   auto t = tuner();
   f.step(window(CycleState::cut, 100.0F),
-         {CycleState::cut, CycleState::entry, 2.0F, 100.0F, kSetpoint}, c, t);
+         {CycleState::cut, CycleState::entry, 2.0F, 100.0F, kSetpoint, kLagS}, c, t);
   EXPECT_FLOAT_EQ(f.feed_rpm(), firmware::rpm_from_m_min(c.monitor_feed_m_min, c.feed_per_rpm_m_s));
 }
 
@@ -106,14 +107,15 @@ TEST(BoardTracker, SendsOneRecordPerBoardWithItsMeans) {
   const float currents_a[] = {10.0F, 20.0F};
   for (int i = 0; i < 2; ++i) {
     TickWindow w = window(CycleState::cut, feeds_rpm[i]);
-    ASSERT_FALSE(b.track(w, {CycleState::cut, CycleState::cut, currents_a[i], 0.0F, kSetpoint},
+    ASSERT_FALSE(b.track(w,
+                         {CycleState::cut, CycleState::cut, currents_a[i], 0.0F, kSetpoint, kLagS},
                          kConfig, 0.01F * static_cast<float>(i + 1), r));
   }
   TickWindow end = window(CycleState::tail_stop, 0.0F, false);
   end.boards = 3;
   end.last_board_length_m = 2.5F;
-  ASSERT_TRUE(b.track(end, {CycleState::tail_stop, CycleState::cut, 0.0F, 0.0F, kSetpoint}, kConfig,
-                      0.0F, r));
+  ASSERT_TRUE(b.track(end, {CycleState::tail_stop, CycleState::cut, 0.0F, 0.0F, kSetpoint, kLagS},
+                      kConfig, 0.0F, r));
   EXPECT_EQ(r.number, 3U);
   EXPECT_FLOAT_EQ(r.length_m, 2.5F);
   EXPECT_FLOAT_EQ(r.cut_time_s, 0.08F) << "two 40 ms windows";
@@ -122,7 +124,8 @@ TEST(BoardTracker, SendsOneRecordPerBoardWithItsMeans) {
   EXPECT_FLOAT_EQ(r.peak_current_a, 20.0F);
   EXPECT_FLOAT_EQ(r.mean_current_a, 15.0F);
   EXPECT_FLOAT_EQ(r.max_kj_a_per_rpm, 0.02F);
-  EXPECT_FALSE(b.track(end, {CycleState::tail_stop, CycleState::tail_stop, 0.0F, 0.0F, kSetpoint},
+  EXPECT_FALSE(b.track(end,
+                       {CycleState::tail_stop, CycleState::tail_stop, 0.0F, 0.0F, kSetpoint, kLagS},
                        kConfig, 0.0F, r))
       << "once";
 }
@@ -131,13 +134,13 @@ TEST(BoardTracker, AnInterruptedCutSendsNothing) {
   BoardTracker b;
   BoardRecord r{};
   b.track(window(CycleState::cut, 300.0F),
-          {CycleState::cut, CycleState::cut, 10.0F, 0.0F, kSetpoint}, kConfig, 0.01F, r);
+          {CycleState::cut, CycleState::cut, 10.0F, 0.0F, kSetpoint, kLagS}, kConfig, 0.01F, r);
   EXPECT_FALSE(b.track(window(CycleState::stopping, 0.0F, false),
-                       {CycleState::stopping, CycleState::cut, 0.0F, 0.0F, kSetpoint}, kConfig,
-                       0.0F, r));
+                       {CycleState::stopping, CycleState::cut, 0.0F, 0.0F, kSetpoint, kLagS},
+                       kConfig, 0.0F, r));
   EXPECT_FALSE(b.track(window(CycleState::tail_stop, 0.0F, false),
-                       {CycleState::tail_stop, CycleState::cut, 0.0F, 0.0F, kSetpoint}, kConfig,
-                       0.0F, r))
+                       {CycleState::tail_stop, CycleState::cut, 0.0F, 0.0F, kSetpoint, kLagS},
+                       kConfig, 0.0F, r))
       << "the windows of the stopped cut are forgotten";
 }
 

@@ -198,11 +198,12 @@ TEST(MillFeatures, TheFeedBacksOffFasterThanItRecovers) {
   const firmware::Config c;
   EXPECT_LE(fastest_rise, static_cast<double>(c.feed_rise_m_min_per_s) * 1.05);
   EXPECT_GT(fastest_rise,
-            static_cast<double>(c.feed_rise_m_min_per_s) *
-                0.8);  // it was needed
-                       // At the knot the back-off is faster than the recovery could ever be.
-  EXPECT_GT(fastest_fall, static_cast<double>(c.feed_rise_m_min_per_s));
-  EXPECT_LE(fastest_fall, static_cast<double>(c.feed_fall_m_min_per_s) * 1.05);
+            static_cast<double>(c.feed_rise_m_min_per_s) * 0.8);  // it was needed
+  // At the knot the fast back-off brakes at what the drive can, identified on the
+  // approach: faster than the PID's own fall rate, within the drive's 3.7 m/s^2 at its
+  // 80 A limit on this carriage (K_m 47 rpm/s per A, docs/plant.md).
+  EXPECT_GT(fastest_fall, static_cast<double>(c.feed_fall_m_min_per_s));
+  EXPECT_LE(fastest_fall, 60.0 * 3.7);
 }
 
 TEST(MillFeatures, ProductionLogHasARecordPerBoardAndSurvivesARestart) {

@@ -29,6 +29,9 @@ struct Config {
   float max_cut_feed_m_min = 80.0F;
   float feed_rise_m_min_per_s = 120.0F;  // recovery rate of the feed (2 m/s^2)
   float feed_fall_m_min_per_s = 150.0F;  // back-off rate, faster (2.5 m/s^2)
+  // The fast back-off: the load the feed settles to, I + T_j dI/dt, this far over the
+  // setpoint (a share of it) brings the feed down at once. 0: off.
+  float backoff_margin = 0.10F;
   float feed_override_percent = 100.0F;  // operator override, can only lower the feed
   bool monitor_only = false;             // fixed feed, control loop open
   float monitor_feed_m_min = 20.0F;      // the fixed feed of monitor-only mode
@@ -57,9 +60,12 @@ struct Config {
   float fixed_kj_a_per_rpm = 0.0F;  // > 0: tune for this K_j, not the estimate (no adaptation)
   std::uint32_t horizon_samples = 40;
   float speed_loop_time_constant_s = 0.03F;  // T_N of the closed speed loop, measured
-  float speed_loop_gain = 1.0F;              // K_N
-  float current_base_a = 35.9F;              // 1 pu: saw motor rated current
-  float speed_base_rpm = 1500.0F;            // 1 pu: DC motor rated speed
+  // 1: the tuner and the estimator take T_j and T_N as the firmware identifies them
+  // (machine_identifier.hpp), the two above being the start; 0: as configured.
+  bool identify_lags = true;
+  float speed_loop_gain = 1.0F;    // K_N
+  float current_base_a = 35.9F;    // 1 pu: saw motor rated current
+  float speed_base_rpm = 1500.0F;  // 1 pu: DC motor rated speed
 
   // Speed loop (5 ms PI), designed for the drive in docs/plant.md.
   float speed_pi_gain_a_per_rpm = 1.0F;

@@ -99,7 +99,8 @@ inline float DriveControl::reference(const CycleOutputs& out, CycleState state,
     target = 0.0F;
   }
   const float accel = c.acceleration_m_s2 / k1;
-  const float brake = (out.braking ? c.braking_m_s2 : c.acceleration_m_s2) / k1;
+  const float braking_m_s2 = control::max(c.braking_m_s2, out.braking_m_s2);
+  const float brake = (out.braking ? braking_m_s2 : c.acceleration_m_s2) / k1;
   float reference = ramp_.step(target, accel, brake, drive_detail::kDt);
   if (state == CycleState::entry) {
     // The entry feed limit holds at every tick, not just on average.

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "control/incremental_pid.hpp"
+#include "control/load_back_off.hpp"
 #include "control/self_tuner.hpp"
 #include "firmware/config.hpp"
 #include "firmware/io.hpp"
@@ -27,6 +28,7 @@ struct LoadSample {
   float load_current_a;  // I_A: the load measure of the window's mean saw current
   float speed_rpm;       // the mean tachometer speed over the window
   float setpoint_a;      // the operator's setpoint in that measure, after the override
+  float load_lag_s;      // T_j as identified (machine_identifier.hpp)
 };
 
 // Identification and control: the K_j estimator (batch start, then forgetting-factor
@@ -49,14 +51,16 @@ class FeedControl {
 
  private:
   void step_cut(const TickWindow& w, const LoadSample& s, const Config& c, float estimate,
-                control::SelfTuner<float>& tuner);
+                float kj_before, control::SelfTuner<float>& tuner);
   void step_entry(const LoadSample& s, const Config& c, float estimate);
+  void back_off(const LoadSample& s, const Config& c, float error, float kj_before, float kj);
 
   identification::KjEstimator<float> estimator_{};
   control::IncrementalPid<float> pid_;
   control::PidCoefficients<float> coefficients_{0.0F, 0.0F, 0.0F};
   float feed_rpm_ = 0.0F;
   bool estimate_invalid_ = false;  // the last K_j estimate was not a positive number
+  control::LoadBackOff<float> back_off_{};
 };
 
 // One record per board cut: from the windows of its cut, sent when its tail stop begins.

@@ -41,6 +41,11 @@ class MachineIdentifier {
   // One window: the load measure and the mean speed the 40 ms loop computed from it.
   void observe(const TickWindow& w, float load_a, float speed_rpm, const Config& c);
   const MachineLags& lags() const { return lags_; }
+  // The deceleration the drive can give this carriage with its log: the identified K_m
+  // at the PI's current limit, less a share kBrakingReserve kept for the PI to regulate.
+  // 0 until an approach has been fitted.
+  float braking_m_s2(const Config& c) const;
+  static constexpr float kBrakingReserve = 0.15F;
 
  private:
   void observe_entry(float load_a, float speed_rpm);

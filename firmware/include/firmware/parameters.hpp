@@ -37,6 +37,13 @@ class Parameters {
   // Only with the carriage at rest (`state`): a flash erase can stall the CPU.
   void save(CycleState state, LinkTransmitter& tx);
   void defaults(LinkTransmitter& tx);
+  // What the 40 ms loop has identified of the saw (machine_identifier.hpp). With
+  // identify_lags on, the tuner is rebuilt for T_j and T_N as identified once either
+  // moves by more than kLagChange from what the tuner in use was built with; the
+  // configured values are then only the starting point. A table that does not build
+  // leaves the one in use.
+  void adopt_lags(float load_lag_s, float speed_lag_s);
+  static constexpr float kLagChange = 0.02F;
 
   const Config& config() const { return config_; }
   StoreOutcome boot_outcome() const { return boot_; }
@@ -44,8 +51,12 @@ class Parameters {
  private:
   void refuse_range(const ParameterInfo& p, ConfigError error, LinkTransmitter& tx) const;
   void publish();
+  // The tuner's configuration for c: its lags as identified when c says so.
+  control::SelfTunerConfig<float> tuner_for(const Config& c) const;
 
   Config config_{};
+  float identified_load_lag_s_ = 0.0F;  // 0: none adopted
+  float identified_speed_lag_s_ = 0.0F;
   ParameterStorage storage_;
   StoreOutcome boot_ = StoreOutcome::unavailable;
   Ends ends_;

@@ -63,6 +63,7 @@ struct LoadOutput {
   bool cutting_current;       // the saw is loaded (for a take-over from the backup)
   std::uint32_t slow_causes;  // faults the 40 ms loop sees present
   std::uint32_t window;       // the window it answered
+  float cut_braking_m_s2;     // what the drive can brake, as identified (0: not yet)
 };
 
 struct TelemetryRecord {

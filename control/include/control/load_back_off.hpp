@@ -1,0 +1,133 @@
+// The fast back-off of the load-current loop, once per 40 ms sample, beside the PID.
+//
+// The saw's load lags the feed by T_j, so a PID that sees the load coming up through a
+// knot reacts late, and then keeps coming down while the load is high only because it
+// lags. For a first-order lag, I + T_j dI/dt = K_j n exactly: the load that the present
+// speed settles to. The episode begins when that prediction is over the setpoint by
+// more than the margin and the gain it implies, predicted / speed, is over the K_j
+// identified before this sample by as much: the wood changed, not the feed (the loop's
+// own overshoot is no knot). Then:
+// - the feed is the lower of the present speed scaled by setpoint / predicted and
+//   setpoint / K_j (the estimate catches up with the knot within a few samples), never
+//   above the feed at the episode's start;
+// - the episode ends when the estimate, having risen over the margin, is back within
+//   it of its value at the start (the knot has passed: the feed is back where it was);
+//   or when the load has settled within the margin of the setpoint (a hard band: the
+//   feed is where it holds); or when the load is under that band and a fresh estimate
+//   is not over its start (nothing harder is left to hold off; a frozen estimate, the
+//   drive at its limit while braking, says nothing of the wood). The PID then
+//   continues from that feed.
+// An episode that begins within kClusterSamples of the last one's end is the same
+// cluster of knots: it keeps the first one's feed and K_j, not the knot's own.
+// Numbers in, numbers out; the PID itself stays the caller's.
+#pragma once
+
+#include <cstdint>
+
+#include "control/numeric.hpp"
+
+namespace control {
+
+template <Real Scalar>
+struct BackOffInput {
+  Scalar load_a;        // the load measure of this sample
+  Scalar setpoint_a;    // in the same measure
+  Scalar speed_rpm;     // the carriage's mean speed over the sample
+  Scalar kj_before;     // K_j as identified before this sample [A/rpm]
+  Scalar kj_a_per_rpm;  // and after it
+  Scalar load_lag_s;    // T_j
+  Scalar sample_period_s;
+  Scalar margin;        // a share of the setpoint, and of K_j
+  bool estimate_fresh;  // K_j was updated by this sample (not frozen, not rejected)
+};
+
+template <Real Scalar>
+struct BackOffDecision {
+  bool engaged;  // the feed below replaces the PID's
+  Scalar feed_rpm;
+};
+
+template <Real Scalar>
+class LoadBackOff {
+ public:
+  // An episode ends after this many samples whatever happens (2 s).
+  static constexpr std::uint32_t kMaxSamples = 50;
+  static constexpr std::uint32_t kClusterSamples = 25;  // 1 s
+
+  // A new cut: no history. The first sample after it only primes the derivative.
+  void reset() { *this = LoadBackOff{}; }
+
+  BackOffDecision<Scalar> step(const BackOffInput<Scalar>& in) {
+    const Scalar rise_a = in.load_lag_s * (in.load_a - previous_load_a_) / in.sample_period_s;
+    const bool primed = primed_;
+    previous_load_a_ = in.load_a;
+    primed_ = true;
+    if (!primed || !valid(in)) {
+      active_ = false;
+      return {false, Scalar{0}};
+    }
+    const Scalar predicted_a = in.load_a + rise_a;
+    const Scalar over = Scalar{1} + in.margin;
+    if (!active_ && in.load_a > in.setpoint_a && predicted_a > over * in.setpoint_a &&
+        predicted_a > over * in.kj_before * in.speed_rpm) {
+      active_ = true;
+      samples_ = 0;
+      if (since_end_ > kClusterSamples || episodes_ == 0U) {
+        feed_before_rpm_ = in.speed_rpm;
+        kj_start_ = in.kj_before;
+      }
+      estimate_rose_ = false;
+      ++episodes_;
+    }
+    if (!active_) {
+      since_end_ = since_end_ < kClusterSamples + 1U ? since_end_ + 1U : since_end_;
+      return {false, Scalar{0}};
+    }
+    return during(in, predicted_a, rise_a);
+  }
+
+  bool active() const { return active_; }
+  std::uint32_t episodes() const { return episodes_; }
+
+ private:
+  static bool valid(const BackOffInput<Scalar>& in) {
+    const auto positive = [](Scalar v) { return is_finite(v) && v > Scalar{0}; };
+    return is_finite(in.load_a) && positive(in.setpoint_a) && is_finite(in.speed_rpm) &&
+           positive(in.kj_before) && positive(in.kj_a_per_rpm) && positive(in.load_lag_s) &&
+           positive(in.sample_period_s) && positive(in.margin);
+  }
+
+  BackOffDecision<Scalar> during(const BackOffInput<Scalar>& in, Scalar predicted_a,
+                                 Scalar rise_a) {
+    Scalar feed_rpm = in.setpoint_a / in.kj_a_per_rpm;
+    if (predicted_a > in.setpoint_a) {
+      feed_rpm = min(feed_rpm, in.speed_rpm * in.setpoint_a / predicted_a);
+    }
+    feed_rpm = min(feed_rpm, feed_before_rpm_);
+    ++samples_;
+    const Scalar band_a = in.margin * in.setpoint_a;
+    const bool harder = in.kj_a_per_rpm > (Scalar{1} + in.margin) * kj_start_;
+    const bool passed = estimate_rose_ && !harder;
+    estimate_rose_ = estimate_rose_ || harder;
+    const bool settled = abs(in.load_a - in.setpoint_a) < band_a && abs(rise_a) < band_a;
+    // A frozen estimate (the drive at its limit while braking) says nothing of the wood.
+    const bool relieved = in.estimate_fresh && !harder && in.load_a < in.setpoint_a - band_a;
+    if (passed || settled || relieved || samples_ >= kMaxSamples) {
+      active_ = false;
+      since_end_ = 0;
+    }
+    return {true, feed_rpm};
+  }
+
+  Scalar previous_load_a_ = Scalar{0};
+  Scalar feed_before_rpm_ = Scalar{0};
+  Scalar kj_start_ = Scalar{0};
+  std::uint32_t samples_ = 0;
+  std::uint32_t since_end_ = 0;  // samples since the last episode ended
+  std::uint32_t episodes_ = 0;
+  bool active_ = false;
+  bool estimate_rose_ = false;  // the estimate has caught the harder wood
+  bool primed_ = false;
+};
+
+}  // namespace control

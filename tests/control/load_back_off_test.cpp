@@ -1,0 +1,141 @@
+// The fast back-off: when it engages, what feed it gives, when it lets go, and in a
+// closed loop through a knot, what it saves against the same loop without it.
+#include "control/load_back_off.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace {
+
+using control::BackOffInput;
+using control::LoadBackOff;
+
+constexpr double kSetpointA = 17.9;
+constexpr double kLagS = 0.15;
+constexpr double kPeriodS = 0.04;
+constexpr double kMargin = 0.1;
+constexpr double kKj = 0.03;  // A/rpm: 597 rpm at the setpoint
+
+BackOffInput<double> sample(double load_a, double speed_rpm, double kj_before, double kj) {
+  return {load_a, kSetpointA, speed_rpm, kj_before, kj, kLagS, kPeriodS, kMargin, true};
+}
+
+TEST(LoadBackOff, AtTheSetpointItNeverEngages) {
+  LoadBackOff<double> b;
+  for (int k = 0; k < 100; ++k) {
+    const double noise = 0.2 * std::sin(1.3 * k);
+    EXPECT_FALSE(b.step(sample(kSetpointA + noise, kSetpointA / kKj, kKj, kKj)).engaged);
+  }
+  EXPECT_EQ(b.episodes(), 0U);
+}
+
+TEST(LoadBackOff, TheLoopsOwnOvershootIsNoKnot) {
+  // The speed stepped from 597 to 750 rpm: the load heads for 22.5 A, over the trigger,
+  // but K_j is what it was, and the rise is what the lag gives (18.5 A after 40 ms).
+  LoadBackOff<double> b;
+  b.step(sample(kSetpointA, 597.0, kKj, kKj));
+  const double speed = 750.0;
+  EXPECT_FALSE(b.step(sample(18.5, speed, kKj, kKj)).engaged);
+  EXPECT_EQ(b.episodes(), 0U);
+}
+
+TEST(LoadBackOff, AKnotBringsTheFeedDownToWhatItAllowsAtOnce) {
+  LoadBackOff<double> b;
+  const double speed = 597.0;
+  b.step(sample(kSetpointA, speed, kKj, kKj));
+  // The load rises 3 A in one sample: it settles at 17.9 + 0.15 / 0.04 * 3 + 3 = 32.2 A.
+  const auto d = b.step(sample(20.9, speed, kKj, kKj));
+  ASSERT_TRUE(d.engaged);
+  const double predicted = 20.9 + kLagS / kPeriodS * 3.0;
+  EXPECT_NEAR(d.feed_rpm, speed * kSetpointA / predicted, 1e-9);
+  EXPECT_TRUE(b.active());
+  EXPECT_EQ(b.episodes(), 1U);
+}
+
+TEST(LoadBackOff, WhenTheKnotHasPassedTheFeedGoesBackToWhereItWasNotPast) {
+  LoadBackOff<double> b;
+  const double before = 597.0;
+  b.step(sample(kSetpointA, before, kKj, kKj));
+  ASSERT_TRUE(b.step(sample(20.9, before, kKj, kKj)).engaged);
+  // The estimate has caught the knot: the feed is what it allows, under the start.
+  auto d = b.step(sample(24.0, 400.0, kKj, 2.0 * kKj));
+  ASSERT_TRUE(d.engaged);
+  EXPECT_LE(d.feed_rpm, kSetpointA / (2.0 * kKj) + 1e-9);
+  // The knot gone: the estimate is back, so the feed is back at the start, and the
+  // episode ends; the load falling fast does not send the feed beyond it.
+  d = b.step(sample(19.0, 300.0, 2.0 * kKj, kKj));
+  ASSERT_TRUE(d.engaged);
+  EXPECT_LE(d.feed_rpm, before);
+  EXPECT_NEAR(d.feed_rpm, before, 0.5);  // setpoint / K_j, the feed before the knot
+  EXPECT_FALSE(b.active());
+  EXPECT_FALSE(b.step(sample(15.0, 500.0, kKj, kKj)).engaged);
+}
+
+TEST(LoadBackOff, InAHardBandItLetsGoOnceTheLoadHasSettled) {
+  LoadBackOff<double> b;
+  b.step(sample(kSetpointA, 597.0, kKj, kKj));
+  ASSERT_TRUE(b.step(sample(21.0, 597.0, kKj, kKj)).engaged);
+  const double hard = 1.6 * kKj;
+  // Settled at the setpoint in the hard wood: the PID takes over from the feed it holds.
+  EXPECT_TRUE(b.step(sample(kSetpointA + 0.5, kSetpointA / hard, hard, hard)).engaged);
+  EXPECT_TRUE(b.step(sample(kSetpointA + 0.4, kSetpointA / hard, hard, hard)).engaged);
+  EXPECT_FALSE(b.active());
+}
+
+TEST(LoadBackOff, NonsenseNeverEngagesIt) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& bad : {sample(nan, 597.0, kKj, kKj), sample(30.0, 597.0, 0.0, kKj),
+                          sample(30.0, 597.0, kKj, -1.0), sample(30.0, nan, kKj, kKj)}) {
+    LoadBackOff<double> b;
+    b.step(sample(kSetpointA, 597.0, kKj, kKj));
+    EXPECT_FALSE(b.step(bad).engaged);
+  }
+}
+
+// The feed loop through a 1.8x knot of 0.12 s: the carriage follows the feed at 3 m/s^2
+// (3060 rpm/s), the load follows K_j n with the lag T_j, an integral controller steps
+// the feed every 40 ms, and the K_j estimate is the true gain one sample late. The peak
+// load over the setpoint with and without the back-off.
+double knot_peak_over_a(bool with_back_off) {
+  constexpr double kDt = 0.005;
+  constexpr double kRampRpmPerS = 3060.0;
+  LoadBackOff<double> b;
+  double feed = kSetpointA / kKj;
+  double speed = feed;
+  double load = kSetpointA;
+  double window_load = 0.0;
+  double window_speed = 0.0;
+  double kj_seen = kKj;
+  double peak = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const double t = k * kDt;
+    const double kj = (t >= 0.5 && t < 0.62) ? 1.8 * kKj : kKj;
+    speed += std::clamp(feed - speed, -kRampRpmPerS * kDt, kRampRpmPerS * kDt);
+    load += kDt / kLagS * (kj * speed - load);
+    peak = std::max(peak, load - kSetpointA);
+    window_load += load / 8.0;
+    window_speed += speed / 8.0;
+    if (k % 8 == 7) {
+      feed += 4.0 * (kSetpointA - window_load);
+      const auto d = b.step(sample(window_load, window_speed, kj_seen, kj));
+      if (with_back_off && d.engaged) {
+        feed = d.feed_rpm;
+      }
+      kj_seen = kj;
+      window_load = window_speed = 0.0;
+    }
+  }
+  return peak;
+}
+
+TEST(LoadBackOff, InAClosedLoopItCutsTheKnotsPeak) {
+  const double without = knot_peak_over_a(false);
+  const double with = knot_peak_over_a(true);
+  EXPECT_GT(without, 3.0);
+  EXPECT_LT(with, 0.75 * without) << without;
+}
+
+}  // namespace
