@@ -52,12 +52,12 @@ double rms_error_outside(const bench::RunResult& r, double from_m, double to_m) 
 }
 
 // Issue 15's figures on the realistic saw: the induction motor, its transducer and the
-// waveform path. The 1.8x knot at 1.2 m is met at 34 m/min and passes in 0.1 s, before
-// a loop that reacts at 40 ms through its measured current can take the feed down: the
-// stator current rises 11.6 A over the limit (on the in-model saw 6.9 A), and that and the
+// waveform path, the firmware identifying its lags, with the fast back-off. The 1.8x knot
+// at 1.2 m is met at 34 m/min and passes in 0.07 s, about when the back-off has seen it
+// (docs/bench.md): the stator current rises 10.4 A over the limit, and that and the
 // recovery after it are most of the whole log's RMS error. Away from it the loop holds
 // the limit well within 0.05 x the limit; over the whole log the figure is bounded at its
-// measured value until the fast back-off (issue 16).
+// measured value.
 TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
   const auto r = bench::run_scenario(paper(), Controller::self_tuning, true);
   ASSERT_TRUE(r.error.empty()) << r.error;
@@ -69,8 +69,8 @@ TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
   EXPECT_LE(m.throughput_ratio, 1.0);  // at the limit, not through it
   EXPECT_LT(m.overtravel_m, 0.05);     // sawn through, and no further
   EXPECT_LE(rms_error_outside(r, 1.15, 1.6), 0.05 * paper().saw.current_limit_a);
-  EXPECT_LE(m.current_rms_error_a, 1.6);  // measured 1.44 A
-  EXPECT_LE(m.kj_rms_rel_error, 0.12);    // measured 0.105
+  EXPECT_LE(m.current_rms_error_a, 1.4);  // measured 1.282 A
+  EXPECT_LE(m.kj_rms_rel_error, 0.09);    // measured 0.066
   // The entry's batch K_j, against the plant's gain in the firmware's measure at the
   // operating point (the paper's I - I0 finds 0.29 of it: docs/bench.md).
   ASSERT_GT(r.entry_true_kj_a_per_rpm, 0.0);
@@ -85,6 +85,24 @@ TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
   ASSERT_GT(r.true_entry_lag_s, 0.0);
   EXPECT_NEAR(r.identified_load_lag_s / r.true_entry_lag_s, 1.0, 0.10);
   EXPECT_NEAR(r.identified_load_lag_s / r.true_load_lag_s, 0.82, 0.08);
+}
+
+TEST(PaperFig6, TheFastBackOffTakesTheKnotsDown) {
+  // The same firmware with backoff_margin 0 (docs/firmware.md): on the paper's log the
+  // knot's overcurrent (measured 2.25 against 2.45 A s), and on hard-knot.json the
+  // peak of the 6x knot before the trip stops the cut (74.0 against 84.4 A).
+  const auto& with = run(Controller::self_tuning);
+  const auto without =
+      bench::run_scenario(paper(), Controller::self_tuning, false, {"SET backoff_margin 0"});
+  ASSERT_TRUE(with.metrics.cut_complete && without.metrics.cut_complete);
+  EXPECT_LT(with.metrics.overcurrent_a_s, 0.95 * without.metrics.overcurrent_a_s);
+  EXPECT_LT(with.metrics.current_rms_error_a, without.metrics.current_rms_error_a);
+  const auto hard = plant_sim::load_scenario_file(kScenarios + "hard-knot.json");
+  ASSERT_TRUE(hard.scenario);
+  const auto knot_with = bench::run_scenario(*hard.scenario, Controller::self_tuning, false);
+  const auto knot_without =
+      bench::run_scenario(*hard.scenario, Controller::self_tuning, false, {"SET backoff_margin 0"});
+  EXPECT_LT(knot_with.metrics.current_peak_a, knot_without.metrics.current_peak_a - 8.0);
 }
 
 TEST(PaperFig6, TheBestConstantFeedGainsOnlyByRunningAboveTheLimit) {

@@ -99,14 +99,14 @@ class LoadBackOff {
 
   BackOffDecision<Scalar> during(const BackOffInput<Scalar>& in, Scalar predicted_a,
                                  Scalar rise_a) {
-    Scalar feed_rpm = in.setpoint_a / in.kj_a_per_rpm;
-    if (predicted_a > in.setpoint_a) {
-      feed_rpm = min(feed_rpm, in.speed_rpm * in.setpoint_a / predicted_a);
-    }
-    feed_rpm = min(feed_rpm, feed_before_rpm_);
+    const Scalar by_estimate_rpm = in.setpoint_a / in.kj_a_per_rpm;
+    const Scalar by_prediction_rpm =
+        predicted_a > in.setpoint_a ? in.speed_rpm * in.setpoint_a / predicted_a : by_estimate_rpm;
+    const Scalar feed_rpm = min(min(by_estimate_rpm, by_prediction_rpm), feed_before_rpm_);
     ++samples_;
     const Scalar band_a = in.margin * in.setpoint_a;
-    const bool harder = in.kj_a_per_rpm > (Scalar{1} + in.margin) * kj_start_;
+    const Scalar harder_kj = (Scalar{1} + in.margin) * kj_start_;
+    const bool harder = harder_kj < in.kj_a_per_rpm;
     const bool passed = estimate_rose_ && !harder;
     estimate_rose_ = estimate_rose_ || harder;
     const bool settled = abs(in.load_a - in.setpoint_a) < band_a && abs(rise_a) < band_a;
