@@ -25,7 +25,8 @@ IntegralFit<double> first_order_rows(double k, double t, double u, double noise_
   double integral_y = 0.0;
   double integral_u = 0.0;
   const double y0 = k * u * (1.0 - std::exp(-t0 / t));
-  for (double time = t0 + kDt; time < t0 + 1.0; time += kDt) {
+  for (int step = 1; step < 200; ++step) {
+    const double time = t0 + step * kDt;
     const double y = k * u * (1.0 - std::exp(-time / t));
     integral_y += kDt * k * u * (1.0 - std::exp(-(time - kDt / 2.0) / t));
     integral_u += kDt * u;
