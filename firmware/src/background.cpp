@@ -23,7 +23,11 @@ void Background::drain_records() {
       send_telemetry(t, tx_);
     }
   }
-  parameters_.adopt_lags(latest_record_.load_lag_s, latest_record_.speed_lag_s);
+  // In the cut both lags are as fresh as they get (T_N from the approach, T_j from the
+  // entry), so one table a log at most is built for them, not one per fit.
+  if (latest_record_.state == CycleState::cut) {
+    parameters_.adopt_lags(latest_record_.load_lag_s, latest_record_.speed_lag_s);
+  }
   BoardRecord b{};
   while (ends_.boards.pop(b)) {
     log_.append(b);

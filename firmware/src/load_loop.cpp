@@ -89,6 +89,20 @@ void FeedControl::set_limits(const Config& c) {
   }
 }
 
+// The batch start waits for the entry's step to settle, kSettleLags lags into the wood:
+// on a settled load the model's pole drops out of the batch (y - a y = (1 - a) K n for
+// y = K n, whatever a), so a lag the model does not have, the transducer's, biases it
+// no more. The entry's 0.15 m at 8 m/min leave the eight rows room after it.
+[[gnu::always_inline]] inline bool FeedControl::excited_in_wood(const TickWindow& w,
+                                                                const LoadSample& s) {
+  constexpr float kSettleLags = 3.0F;
+  if (s.state != CycleState::entry || !w.cutting) {
+    return w.cutting;
+  }
+  ++entry_windows_in_wood_;
+  return static_cast<float>(entry_windows_in_wood_) * kDt > kSettleLags * s.load_lag_s;
+}
+
 void FeedControl::step(const TickWindow& w, const LoadSample& s, const Config& c,
                        control::SelfTuner<float>& tuner) {
   if (s.state == CycleState::entry && s.previous != CycleState::entry) {
@@ -97,11 +111,12 @@ void FeedControl::step(const TickWindow& w, const LoadSample& s, const Config& c
       e.load_time_constant_s = s.load_lag_s;  // as identified at the entries before
     }
     estimator_ = identification::KjEstimator<float>(e);
+    entry_windows_in_wood_ = 0;
   }
   float estimate = estimator_.kj_a_per_rpm();
   const float kj_before = estimate;
   if (s.state == CycleState::entry || s.state == CycleState::cut) {
-    estimator_.update({s.load_current_a, s.speed_rpm}, {w.cutting, w.saturated});
+    estimator_.update({s.load_current_a, s.speed_rpm}, {excited_in_wood(w, s), w.saturated});
     estimate = seams::estimate_in_use(estimator_.kj_a_per_rpm());
   }
   // An estimate that is not a positive number is a computation fault (a corrupted word,

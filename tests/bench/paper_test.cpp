@@ -87,6 +87,19 @@ TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
   EXPECT_NEAR(r.identified_load_lag_s / r.true_load_lag_s, 0.82, 0.08);
 }
 
+TEST(PaperFig6, TheTransducersLinearisedMeasureHoldsToo) {
+  // load_measure 1: the true-RMS transducer, linearised with the nominal no-load power
+  // factor (docs/bench.md: batch -0.7 %, throughput 0.991, RMS error 2.14 A).
+  const auto r =
+      bench::run_scenario(paper(), Controller::self_tuning, false, {"SET load_measure 1"});
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_TRUE(r.faults.empty());
+  EXPECT_GE(r.metrics.throughput_ratio, 0.98);
+  ASSERT_GT(r.entry_true_kj_a_per_rpm, 0.0);
+  EXPECT_NEAR(r.entry_batch_kj_a_per_rpm / r.entry_true_kj_a_per_rpm, 1.0, 0.10);
+  EXPECT_LE(r.metrics.current_rms_error_a, 2.3);  // measured 2.14 A
+}
+
 TEST(PaperFig6, TheFastBackOffTakesTheKnotsDown) {
   // The same firmware with backoff_margin 0 (docs/firmware.md): on the paper's log the
   // knot's overcurrent (measured 2.25 against 2.45 A s), and on hard-knot.json the

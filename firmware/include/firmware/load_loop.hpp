@@ -54,6 +54,7 @@ class FeedControl {
                 float kj_before, control::SelfTuner<float>& tuner);
   void step_entry(const LoadSample& s, const Config& c, float estimate);
   void back_off(const LoadSample& s, const Config& c, float error, float kj_before, float kj);
+  bool excited_in_wood(const TickWindow& w, const LoadSample& s);
 
   identification::KjEstimator<float> estimator_{};
   control::IncrementalPid<float> pid_;
@@ -61,6 +62,7 @@ class FeedControl {
   float feed_rpm_ = 0.0F;
   bool estimate_invalid_ = false;  // the last K_j estimate was not a positive number
   control::LoadBackOff<float> back_off_{};
+  std::uint32_t entry_windows_in_wood_ = 0;
 };
 
 // One record per board cut: from the windows of its cut, sent when its tail stop begins.
