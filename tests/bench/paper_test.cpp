@@ -72,7 +72,7 @@ TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
   EXPECT_LE(m.current_rms_error_a, 1.4);  // measured 1.282 A
   EXPECT_LE(m.kj_rms_rel_error, 0.09);    // measured 0.066
   // The entry's batch K_j, against the plant's gain in the firmware's measure at the
-  // operating point (the paper's I - I0 finds 0.29 of it: docs/bench.md).
+  // operating point (the paper's I - I0 finds 0.41 of it: docs/bench.md).
   ASSERT_GT(r.entry_true_kj_a_per_rpm, 0.0);
   EXPECT_NEAR(r.entry_batch_kj_a_per_rpm / r.entry_true_kj_a_per_rpm, 1.0, 0.10);
   // What it identified of the machine, against the plant's truth (docs/bench.md): T_N
