@@ -15,6 +15,28 @@ constexpr double kMeasureS = 1.0;
 constexpr double kStepFraction = 0.1;
 constexpr double kLevel = 0.63;
 
+// The first time a rising step response reaches kLevel, interpolated within a plant step.
+class RiseTimer {
+ public:
+  // One step's response as a share of the step; true once it has reached kLevel.
+  bool reached(double rise) {
+    if (rise >= kLevel) {
+      time_s_ =
+          (static_cast<double>(steps_) + (kLevel - previous_) / (rise - previous_)) * kPlantStepS;
+      return true;
+    }
+    previous_ = rise;
+    ++steps_;
+    return false;
+  }
+  double time_s() const { return time_s_; }
+
+ private:
+  double previous_ = 0.0;
+  long steps_ = 0;
+  double time_s_ = 0.0;
+};
+
 }  // namespace
 
 double true_speed_lag_s(const plant_sim::DriveParameters& drive, double moving_mass_kg,
@@ -31,7 +53,7 @@ double true_speed_lag_s(const plant_sim::DriveParameters& drive, double moving_m
   const auto settle_steps = static_cast<long>(kSettleS / kPlantStepS);
   const auto total_steps = settle_steps + static_cast<long>(kMeasureS / kPlantStepS);
   double before_rpm = 0.0;
-  double previous = 0.0;
+  RiseTimer timer;
   for (long k = 0; k < total_steps; ++k) {
     if (k == settle_steps) {
       before_rpm = d.state().speed_rpm;
@@ -44,11 +66,9 @@ double true_speed_lag_s(const plant_sim::DriveParameters& drive, double moving_m
     tach_rpm = d.state().speed_rpm + (tach_rpm - d.state().speed_rpm) * decay;
     if (k >= settle_steps) {
       const double rise = (d.state().speed_rpm - before_rpm) / (entry_speed_rpm * kStepFraction);
-      if (rise >= kLevel) {
-        const double fraction = (kLevel - previous) / (rise - previous);
-        return (static_cast<double>(k - settle_steps) + fraction) * kPlantStepS;
+      if (timer.reached(rise)) {
+        return timer.time_s();
       }
-      previous = rise;
     }
   }
   return 0.0;
@@ -69,14 +89,12 @@ double true_entry_lag_s(const plant_sim::SawSpec& saw, double entry_cut_a) {
   }
   const double from_a = idle.active_current_a();
   const double to_a = idle.steady_active_a(entry_cut_a);
-  double previous = 0.0;
+  RiseTimer timer;
   for (long k = 0; k < settle_steps; ++k) {
     idle.step(kPlantStepS, entry_cut_a);
-    const double rise = (idle.active_current_a() - from_a) / (to_a - from_a);
-    if (rise >= kLevel) {
-      return (static_cast<double>(k) + (kLevel - previous) / (rise - previous)) * kPlantStepS;
+    if (timer.reached((idle.active_current_a() - from_a) / (to_a - from_a))) {
+      return timer.time_s();
     }
-    previous = rise;
   }
   return 0.0;
 }
