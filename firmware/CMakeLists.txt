@@ -38,4 +38,4 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/firmware_seams.objects
      CONTENT "$<JOIN:$<TARGET_OBJECTS:firmware_seams>,\n>\n")
 # The loops' code, at -O3 in the size-optimised MCU build (docs/performance.md).
 saw_hot_path(firmware SOURCES src/speed_loop.cpp src/load_loop.cpp
-                              src/derived_config.cpp src/cycle.cpp src/motion.cpp src/interlock.cpp)
+                              src/cycle.cpp src/motion.cpp src/interlock.cpp)

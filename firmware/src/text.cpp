@@ -60,6 +60,21 @@ TextWriter& TextWriter::hex(std::uint32_t value, int digits) {
 
 // Float arithmetic only (no soft-float doubles on the target): the integer part by
 // truncation, the fraction digit by digit, then rounding with carry.
+namespace {
+
+// The integer part of 0 <= v < 2^64, in two 32-bit halves: a float's own conversion to
+// 64 bits is libgcc's, through double, and would link 2.5 KB of soft double arithmetic
+// into the MCU images for it. Both halves are exact: v / 2^32 only moves the exponent,
+// and v less its high half is a multiple of v's last place under 2^32.
+std::uint64_t whole_part(float v) {
+  constexpr float kTwoTo32 = 4294967296.0F;
+  const auto high = static_cast<std::uint32_t>(v / kTwoTo32);
+  const auto low = static_cast<std::uint32_t>(v - static_cast<float>(high) * kTwoTo32);
+  return (static_cast<std::uint64_t>(high) << 32U) | low;
+}
+
+}  // namespace
+
 TextWriter& TextWriter::fixed(float value, int decimals) {
   if (value != value) {
     return text("nan");
@@ -73,15 +88,15 @@ TextWriter& TextWriter::fixed(float value, int decimals) {
   }
   constexpr float kLargest = 1e15F;  // beyond this only the integer part means anything
   if (value >= kLargest) {
-    return unsigned_integer(static_cast<std::uint64_t>(value));
+    return unsigned_integer(whole_part(value));
   }
-  std::uint64_t whole = static_cast<std::uint64_t>(value);
+  std::uint64_t whole = whole_part(value);
   float fraction = value - static_cast<float>(whole);
   std::uint64_t units = 0;
   std::uint64_t scale = 1;
   for (int i = 0; i < decimals; ++i) {
     fraction *= 10.0F;
-    const auto digit = static_cast<std::uint64_t>(fraction);
+    const auto digit = static_cast<std::uint32_t>(fraction);
     fraction -= static_cast<float>(digit);
     units = units * 10U + digit;
     scale *= 10U;
