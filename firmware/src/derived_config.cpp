@@ -84,6 +84,7 @@ control::SelfTunerConfig<float> tuner_config(const Config& c) {
   t.load_time_constant_s = c.load_time_constant_s;
   t.speed_loop_gain = c.speed_loop_gain;
   t.control_weight = c.control_weight;
+  t.min_weight = c.control_weight_floor;
   t.current_base_a = c.current_base_a;
   t.speed_base_rpm = c.speed_base_rpm;
   t.horizon_samples = static_cast<int>(c.horizon_samples);

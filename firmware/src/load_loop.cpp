@@ -83,8 +83,8 @@ void FeedControl::set_limits(const Config& c) {
                       c.backoff_margin,
                       estimator_.health().status == identification::EstimatorStatus::ok ||
                           estimator_.health().status == identification::EstimatorStatus::clamped});
-  if (d.engaged) {
-    pid_.switch_in(d.feed_rpm, error);
+  if (d.engaged || (d.ceiling_rpm > 0.0F && d.ceiling_rpm < feed_rpm_)) {
+    pid_.switch_in(d.engaged ? d.feed_rpm : d.ceiling_rpm, error);
     feed_rpm_ = pid_.output();
   }
 }
@@ -176,9 +176,13 @@ void LoadLoop::start() {
   config_sequence_ = ends_.config.sequence();
   meter_.start(config_);
   machine_.start(config_);
-  reading_ = {0.0F, config_.current_setpoint_a, identification::LoadMeasure::linearised,
-              config_.no_load_current_a};
-  ends_.load.publish({0.0F, false, false, false, 0U, 0U, 0.0F});
+  reading_ = {0.0F,
+              config_.current_setpoint_a,
+              identification::LoadMeasure::linearised,
+              config_.no_load_current_a,
+              {identification::LoadMeasure::linearised, config_.no_load_current_a,
+               config_.no_load_power_factor, config_.current_base_a}};
+  ends_.load.publish(LoadOutput{});
 }
 
 [[gnu::always_inline]] inline void LoadLoop::adopt_config() {
@@ -211,6 +215,15 @@ void LoadLoop::start() {
   out.slow_causes = causes;
   out.window = w.number;
   out.cut_braking_m_s2 = machine_.braking_m_s2(config_);
+  out.watch = {.armed = w.state == CycleState::cut &&
+                        reading_.measure == identification::LoadMeasure::waveform &&
+                        config_.backoff_margin > 0.0F && !config_.monitor_only &&
+                        !feed_.estimate_invalid(),
+               .measure = reading_.config,
+               .setpoint_a = s.setpoint_a,
+               .kj_a_per_rpm = feed_.estimator().kj_a_per_rpm(),
+               .load_lag_s = s.load_lag_s,
+               .margin = config_.backoff_margin};
   return out;
 }
 

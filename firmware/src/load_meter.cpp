@@ -59,14 +59,14 @@ LoadMeter::Reading LoadMeter::measure(const TickWindow& w, float saw_current_a, 
     const identification::LoadMeasureConfig<float> m{LoadMeasure::linearised, i0,
                                                      no_load_active_a_ / i0, c.current_base_a};
     return {identification::load_from_current_a(w.mains.current_a, m),
-            identification::load_from_current_a(i0 + c.current_setpoint_a, m), chosen, i0};
+            identification::load_from_current_a(i0 + c.current_setpoint_a, m), chosen, i0, m};
   }
   const LoadMeasure used = chosen == LoadMeasure::waveform ? LoadMeasure::linearised : chosen;
   const identification::LoadMeasureConfig<float> m{used, no_load_current_a_, c.no_load_power_factor,
                                                    c.current_base_a};
   return {identification::load_from_current_a(saw_current_a, m),
           identification::load_from_current_a(no_load_current_a_ + c.current_setpoint_a, m), used,
-          no_load_current_a_};
+          no_load_current_a_, m};
 }
 
 }  // namespace firmware

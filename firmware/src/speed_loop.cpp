@@ -119,7 +119,7 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
                        .at_entry = in.at_entry,
                        .log_face = in.log_face,
                        .tail = in.tail,
-                       .cut_feed_rpm = load_.feed_rpm,
+                       .cut_feed_rpm = cut_feed_rpm(),
                        .estimator_ready = load_.estimator_ready,
                        .cut_braking_m_s2 = load_.cut_braking_m_s2,
                        .current_gone = load_.current_gone,
@@ -196,9 +196,9 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
 }
 
 // The waveform converter's samples since the last tick, through the cycle meter; each
-// cycle it closes goes into the window's mains record. An overrun lost samples, so the
-// cycle under way is dropped, not measured short.
-[[gnu::always_inline]] inline void SpeedLoop::meter_mains() {
+// cycle it closes goes into the window's mains record and to the knot watch. An overrun
+// lost samples, so the cycle under way is dropped, not measured short.
+[[gnu::always_inline]] inline void SpeedLoop::meter_mains(float speed_rpm) {
   if (io_.waveform == nullptr) {
     return;
   }
@@ -206,6 +206,7 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
   const auto got = io_.waveform->read(samples, kWaveformSamplesPerTick);
   if (!got.ok()) {
     mains_meter_.restart();
+    rise_watch_.reset();
     return;
   }
   for (std::size_t i = 0; i < got.value; ++i) {
@@ -216,15 +217,50 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
       mains_sum_.active_current_a += c.active_current_a;
       mains_sum_.reactive_current_a += c.reactive_current_a;
       ++mains_sum_.cycles;
+      watch_for_knots(c.current_rms_a, c.samples, speed_rpm);
     }
   }
+}
+
+// A knot seen on the mains cycles holds the cut's feed under the watch's ceiling until
+// the 40 ms loop has answered the window those cycles are in: its back-off then has
+// them too, and takes the feed from there.
+[[gnu::always_inline]] inline void SpeedLoop::watch_for_knots(float cycle_current_a,
+                                                              std::uint32_t samples,
+                                                              float speed_rpm) {
+  const RiseWatchSetting& s = load_.watch;
+  if (!s.armed || cycle_.state() != CycleState::cut || scaling_.waveform_rate_hz == 0U) {
+    rise_watch_.reset();
+    return;
+  }
+  // The first ceiling stands until the answer: later cycles of the same knot come
+  // while the carriage brakes, so their speed is not the one that raised the load.
+  const float ceiling_rpm =
+      rise_watch_.step({identification::load_from_current_a(cycle_current_a, s.measure),
+                        static_cast<float>(samples) / static_cast<float>(scaling_.waveform_rate_hz),
+                        speed_rpm, s.setpoint_a, s.kj_a_per_rpm, s.load_lag_s, s.margin});
+  if (ceiling_rpm > 0.0F && !(knot_ceiling_rpm_ > 0.0F)) {
+    knot_ceiling_rpm_ = ceiling_rpm;
+    ceiling_until_window_ = window_number_ + 1U;
+  }
+}
+
+[[gnu::always_inline]] inline float SpeedLoop::cut_feed_rpm() {
+  const bool answered = static_cast<std::int32_t>(load_.window - ceiling_until_window_) >= 0;
+  if (knot_ceiling_rpm_ > 0.0F && !answered && cycle_.state() == CycleState::cut) {
+    // Never under the cut's floor, which the PID and the back-off keep too.
+    const float floor_rpm = rpm_from_m_min(config_.min_cut_feed_m_min, config_.feed_per_rpm_m_s);
+    return control::min(load_.feed_rpm, control::max(knot_ceiling_rpm_, floor_rpm));
+  }
+  knot_ceiling_rpm_ = 0.0F;
+  return load_.feed_rpm;
 }
 
 void SpeedLoop::tick() {
   adopt_config();
   const FastInputs in = sense();
   load_ = ends_.load.read();
-  meter_mains();
+  meter_mains(in.speed_rpm);
   odometry_.integrate(in.speed_rpm, config_.feed_per_rpm_m_s, kDt);
   odometry_.on_cam(in.at_loading, 0.0F, config_.cam_half_width_m, in.speed_rpm,
                    config_.standstill_rpm);

@@ -74,6 +74,42 @@ TEST(LoadBackOff, WhenTheKnotHasPassedTheFeedGoesBackToWhereItWasNotPast) {
   EXPECT_FALSE(b.step(sample(15.0, 500.0, kKj, kKj)).engaged);
 }
 
+TEST(LoadBackOff, AfterAKnotThePidMayNotRunPastTheFeedBeforeItForThreeLags) {
+  LoadBackOff<double> b;
+  const double before = 597.0;
+  b.step(sample(kSetpointA, before, kKj, kKj));
+  ASSERT_TRUE(b.step(sample(20.9, before, kKj, kKj)).engaged);
+  ASSERT_TRUE(b.step(sample(24.0, 400.0, kKj, 2.0 * kKj)).engaged);
+  ASSERT_TRUE(b.step(sample(19.0, 300.0, 2.0 * kKj, kKj)).engaged);
+  ASSERT_FALSE(b.active());
+  // The load dips under the setpoint because it lags the dip of the feed: for 3 T_j
+  // (0.45 s, 11 samples) the PID's feed is held at the start's, then it is free.
+  int bounded = 0;
+  for (int k = 0; k < 20; ++k) {
+    const auto d = b.step(sample(12.0, 597.0, kKj, kKj));
+    EXPECT_FALSE(d.engaged);
+    if (d.ceiling_rpm > 0.0) {
+      EXPECT_EQ(d.ceiling_rpm, before);
+      EXPECT_EQ(bounded, k);  // from the first sample on, without a gap
+      ++bounded;
+    }
+  }
+  EXPECT_EQ(bounded, 11);
+}
+
+TEST(LoadBackOff, WhileTheCarriageBrakesThePredictionAnswersTheSpeedBefore) {
+  // Braking from 600 to 400 rpm, the load's rise answers the speed of about a sample
+  // back: the feed asked for is the mean of the two samples' speeds scaled, not the
+  // present one's (which would take the carriage far below what the knot allows).
+  LoadBackOff<double> b;
+  b.step(sample(kSetpointA, 600.0, kKj, kKj));
+  ASSERT_TRUE(b.step(sample(20.9, 600.0, kKj, kKj)).engaged);
+  const auto d = b.step(sample(24.0, 400.0, kKj, kKj));
+  ASSERT_TRUE(d.engaged);
+  const double predicted = 24.0 + kLagS / kPeriodS * (24.0 - 20.9);
+  EXPECT_NEAR(d.feed_rpm, 500.0 * kSetpointA / predicted, 1e-9);
+}
+
 TEST(LoadBackOff, InAHardBandItLetsGoOnceTheLoadHasSettled) {
   LoadBackOff<double> b;
   b.step(sample(kSetpointA, 597.0, kKj, kKj));

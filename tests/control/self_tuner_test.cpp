@@ -171,6 +171,32 @@ TEST(SelfTuner, AFailedReconfigurationKeepsThePreviousOne) {
   EXPECT_EQ(after.coefficients.p2, before.coefficients.p2);
 }
 
+TEST(SelfTuner, AboveTheFloorsKjALogIsTunedAsOneAtTheFloor) {
+  // min_weight 0.2 at r = 0.5: the floor is met at g_pu = sqrt(2.5), K_j = 0.0375 A/rpm.
+  // Beyond it w stays at the floor, so K_j P stays what it is there; under it nothing
+  // changes.
+  control::SelfTunerConfig<double> c;
+  control::SelfTunerConfig<double> floored = c;
+  floored.min_weight = 0.2;
+  control::SelfTuner<double> plain;
+  control::SelfTuner<double> tuner;
+  ASSERT_EQ(plain.configure(c), control::TunerError::none);
+  ASSERT_EQ(tuner.configure(floored), control::TunerError::none);
+  const double at_floor = std::sqrt(0.5 / 0.2) * c.current_base_a / c.speed_base_rpm;
+  for (const double kj : {2.0 * at_floor, 4.0 * at_floor}) {
+    const auto r = tuner.tune(kj);
+    EXPECT_DOUBLE_EQ(r.weight, 0.2);
+    const auto p = r.coefficients;
+    const auto f = plain.tune(at_floor).coefficients;
+    EXPECT_NEAR(kj * p.p0, at_floor * f.p0, 1e-6 * std::abs(at_floor * f.p0));
+    EXPECT_NEAR(kj * p.p1, at_floor * f.p1, 1e-6 * std::abs(at_floor * f.p1));
+    // The paper's w would be 4 and 16 times smaller: quicker gains.
+    EXPECT_GT(std::abs(kj * plain.tune(kj).coefficients.p0), std::abs(kj * p.p0));
+  }
+  const double light = 0.5 * at_floor;
+  EXPECT_EQ(tuner.tune(light).coefficients.p0, plain.tune(light).coefficients.p0);
+}
+
 TEST(SelfTuner, RejectsInvalidConfigurations) {
   using control::TunerError;
   const auto error_with = [](auto change) {
@@ -190,6 +216,8 @@ TEST(SelfTuner, RejectsInvalidConfigurations) {
   EXPECT_EQ(error_with([](Config& c) { c.speed_loop_gain = 0.0F; }),
             TunerError::invalid_speed_loop_gain);
   EXPECT_EQ(error_with([](Config& c) { c.control_weight = -0.5F; }), TunerError::invalid_weight);
+  EXPECT_EQ(error_with([](Config& c) { c.min_weight = std::nanf(""); }),
+            TunerError::invalid_weight);
   EXPECT_EQ(error_with([](Config& c) { c.current_base_a = std::nanf(""); }),
             TunerError::invalid_base);
   EXPECT_EQ(error_with([](Config& c) { c.horizon_samples = 2; }), TunerError::invalid_horizon);

@@ -45,6 +45,7 @@ template <Real Scalar>
 struct BackOffDecision {
   bool engaged;  // the feed below replaces the PID's
   Scalar feed_rpm;
+  Scalar ceiling_rpm;  // not engaged: the most the PID may give (0: no bound)
 };
 
 template <Real Scalar>
@@ -53,23 +54,31 @@ class LoadBackOff {
   // An episode ends after this many samples whatever happens (2 s).
   static constexpr std::uint32_t kMaxSamples = 50;
   static constexpr std::uint32_t kClusterSamples = 25;  // 1 s
+  // After an episode the load dips under the setpoint only because it lags the feed's
+  // dip; for this many lags the PID may not take the feed past where it was before.
+  static constexpr Scalar kAftermathLags = Scalar{3};
 
   // A new cut: no history. The first sample after it only primes the derivative.
   void reset() { *this = LoadBackOff{}; }
 
   BackOffDecision<Scalar> step(const BackOffInput<Scalar>& in) {
     const Scalar rise_a = in.load_lag_s * (in.load_a - previous_load_a_) / in.sample_period_s;
+    // The prediction answers the speed of about a sample back: the measure and its
+    // derivative are each half a sample or more behind the window's mean speed, and
+    // while the carriage brakes that is a tenth of it.
+    const Scalar driving_rpm = Scalar{0.5} * (in.speed_rpm + previous_speed_rpm_);
     const bool primed = primed_;
     previous_load_a_ = in.load_a;
+    previous_speed_rpm_ = in.speed_rpm;
     primed_ = true;
     if (!primed || !valid(in)) {
       active_ = false;
-      return {false, Scalar{0}};
+      return {false, Scalar{0}, Scalar{0}};
     }
     const Scalar predicted_a = in.load_a + rise_a;
     const Scalar over = Scalar{1} + in.margin;
     if (!active_ && in.load_a > in.setpoint_a && predicted_a > over * in.setpoint_a &&
-        predicted_a > over * in.kj_before * in.speed_rpm) {
+        predicted_a > over * in.kj_before * driving_rpm) {
       active_ = true;
       samples_ = 0;
       if (since_end_ > kClusterSamples || episodes_ == 0U) {
@@ -81,9 +90,12 @@ class LoadBackOff {
     }
     if (!active_) {
       since_end_ = since_end_ < kClusterSamples + 1U ? since_end_ + 1U : since_end_;
-      return {false, Scalar{0}};
+      const bool aftermath =
+          episodes_ > 0U && since_end_ <= kClusterSamples &&
+          static_cast<Scalar>(since_end_) * in.sample_period_s < kAftermathLags * in.load_lag_s;
+      return {false, Scalar{0}, aftermath ? feed_before_rpm_ : Scalar{0}};
     }
-    return during(in, predicted_a, rise_a);
+    return during(in, predicted_a, rise_a, driving_rpm);
   }
 
   bool active() const { return active_; }
@@ -97,11 +109,11 @@ class LoadBackOff {
            positive(in.sample_period_s) && positive(in.margin);
   }
 
-  BackOffDecision<Scalar> during(const BackOffInput<Scalar>& in, Scalar predicted_a,
-                                 Scalar rise_a) {
+  BackOffDecision<Scalar> during(const BackOffInput<Scalar>& in, Scalar predicted_a, Scalar rise_a,
+                                 Scalar driving_rpm) {
     const Scalar by_estimate_rpm = in.setpoint_a / in.kj_a_per_rpm;
     const Scalar by_prediction_rpm =
-        predicted_a > in.setpoint_a ? in.speed_rpm * in.setpoint_a / predicted_a : by_estimate_rpm;
+        predicted_a > in.setpoint_a ? driving_rpm * in.setpoint_a / predicted_a : by_estimate_rpm;
     const Scalar feed_rpm = min(min(by_estimate_rpm, by_prediction_rpm), feed_before_rpm_);
     ++samples_;
     const Scalar band_a = in.margin * in.setpoint_a;
@@ -116,10 +128,11 @@ class LoadBackOff {
       active_ = false;
       since_end_ = 0;
     }
-    return {true, feed_rpm};
+    return {true, feed_rpm, Scalar{0}};
   }
 
   Scalar previous_load_a_ = Scalar{0};
+  Scalar previous_speed_rpm_ = Scalar{0};
   Scalar feed_before_rpm_ = Scalar{0};
   Scalar kj_start_ = Scalar{0};
   std::uint32_t samples_ = 0;

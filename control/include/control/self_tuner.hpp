@@ -25,6 +25,9 @@ struct SelfTunerConfig {
   Scalar load_time_constant_s = static_cast<Scalar>(0.15);        // T_j, saw wheel inertia
   Scalar speed_loop_gain = Scalar{1};   // K_N: rpm of speed per rpm of speed reference
   Scalar control_weight = Scalar{0.5};  // r: weight of du^2 against e^2, both per-unit
+  // The least w = r / (K_N K_j n_base / I_base)^2 the criterion is minimised for; the
+  // paper's w falls as 1 / K_j^2, and 0 keeps it so.
+  Scalar min_weight = Scalar{0};
   Scalar current_base_a =
       static_cast<Scalar>(35.9);         // 1 pu of load current: saw motor rated current
   Scalar speed_base_rpm = Scalar{1500};  // 1 pu of speed reference: DC motor rated speed
@@ -145,8 +148,10 @@ TunerError SelfTuner<Scalar>::validate(const SelfTunerConfig<Scalar>& c) {
   if (!positive(c.speed_loop_gain) || c.speed_loop_gain > static_cast<Scalar>(1e3)) {
     return TunerError::invalid_speed_loop_gain;
   }
-  if (!is_finite(c.control_weight) || c.control_weight < Scalar{0} ||
-      c.control_weight > static_cast<Scalar>(1e6)) {
+  const auto weight_ok = [](Scalar w) {
+    return is_finite(w) && w >= Scalar{0} && w <= static_cast<Scalar>(1e6);
+  };
+  if (!weight_ok(c.control_weight) || !weight_ok(c.min_weight)) {
     return TunerError::invalid_weight;
   }
   const auto base_ok = [](Scalar v) {
@@ -243,7 +248,8 @@ TuneResult<Scalar> SelfTuner<Scalar>::tune(Scalar kj_a_per_rpm) {
   if (!(loop_gain_pu >= kMinLoopGainPu) || !(loop_gain_pu <= kMaxLoopGainPu)) {
     return fallback(TuneStatus::invalid_estimate, nan);
   }
-  const Scalar weight = config_.control_weight / (loop_gain_pu * loop_gain_pu);
+  const Scalar weight =
+      max(config_.min_weight, config_.control_weight / (loop_gain_pu * loop_gain_pu));
   // Position in the table, linear in log w. w = 0 (r = 0) sits at the low end.
   const Scalar position = weight > Scalar{0} ? (log(weight) - detail::log_weight_min<Scalar>()) /
                                                    detail::log_weight_step<Scalar>()

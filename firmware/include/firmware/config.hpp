@@ -57,6 +57,11 @@ struct Config {
   float load_time_constant_s = 0.15F;  // T_j of the saw wheels (identification too)
   // r, per-unit. 1, not 0.5: robust to a heavy log's slower speed loop (docs/bench.md).
   float control_weight = 1.0F;
+  // The least per-unit weight w the tuner takes (docs/self-tuning.md): with r = 1 a
+  // K_j over 0.054 A/rpm (1.5 times the 30 cm log's) is tuned as one of 0.054. Below it
+  // the optimum is a faster loop than the parts its model leaves out (the window's
+  // mean, the measurement's lag, the estimate's noise) let stand: the heaviest logs ring.
+  float control_weight_floor = 0.2F;
   float fixed_kj_a_per_rpm = 0.0F;  // > 0: tune for this K_j, not the estimate (no adaptation)
   std::uint32_t horizon_samples = 40;
   float speed_loop_time_constant_s = 0.03F;  // T_N of the closed speed loop, measured

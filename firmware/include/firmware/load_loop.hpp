@@ -117,7 +117,7 @@ class LoadLoop {
   LoadMeter meter_{};
   MachineIdentifier machine_{};
   // The last window's measure; its setpoint is before the override.
-  LoadMeter::Reading reading_{0.0F, 17.9F, identification::LoadMeasure::linearised, 18.0F};
+  LoadMeter::Reading reading_{};
   CycleState previous_state_ = CycleState::idle;
   std::uint32_t low_current_windows_ = 0;
   bool current_seen_in_cut_ = false;  // the load current has built up since the cut (re)started

@@ -19,6 +19,7 @@ class LoadMeter {
     identification::LoadMeasure measure;  // in use: the waveform measure falls back to
                                           // the linearised one while no mains cycles come
     float no_load_current_a;              // the one that measure used
+    identification::LoadMeasureConfig<float> config;  // the stator current to load_a
   };
 
   void start(const Config& c);

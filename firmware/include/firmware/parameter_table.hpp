@@ -174,6 +174,8 @@ inline constexpr ParameterInfo kParameters[] = {
      Takes::effect_next_cut},
     {"load_time_constant_s", "s", field(&Config::load_time_constant_s), 0.01F, 2.0F, Takes::retune},
     {"control_weight", "-", field(&Config::control_weight), 0.0F, 100.0F, Takes::retune},
+    {"control_weight_floor", "-", field(&Config::control_weight_floor), 0.0F, 100.0F,
+     Takes::retune},
     {"fixed_kj_a_per_rpm", "A/rpm", field(&Config::fixed_kj_a_per_rpm), 0.0F, 1.0F,
      Takes::effect_now},
     {"horizon_samples", "ticks", field(&Config::horizon_samples), 10.0F, 200.0F, Takes::retune},

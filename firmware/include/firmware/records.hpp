@@ -5,6 +5,7 @@
 
 #include "firmware/cycle.hpp"
 #include "firmware/timing.hpp"
+#include "identification/load_measure.hpp"
 
 namespace firmware {
 
@@ -55,6 +56,18 @@ struct FastStatus {
   std::uint32_t overruns;  // missed deadlines of either loop since start
 };
 
+// What the 5 ms loop's knot watch (control/load_rise_watch.hpp) needs of the 40 ms
+// loop, in its load measure; armed only in the cut, on the waveform measure, with the
+// back-off on and a valid estimate.
+struct RiseWatchSetting {
+  bool armed;
+  identification::LoadMeasureConfig<float> measure;  // the cycle RMS current to the load
+  float setpoint_a;                                  // after the override
+  float kj_a_per_rpm;
+  float load_lag_s;
+  float margin;
+};
+
 // The 40 ms loop's answer to the 5 ms loop.
 struct LoadOutput {
   float feed_rpm;
@@ -64,6 +77,7 @@ struct LoadOutput {
   std::uint32_t slow_causes;  // faults the 40 ms loop sees present
   std::uint32_t window;       // the window it answered
   float cut_braking_m_s2;     // what the drive can brake, as identified (0: not yet)
+  RiseWatchSetting watch;
 };
 
 struct TelemetryRecord {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "control/load_rise_watch.hpp"
 #include "firmware/config.hpp"
 #include "firmware/cycle.hpp"
 #include "firmware/derived_config.hpp"
@@ -52,7 +53,9 @@ class SpeedLoop {
   CycleOutputs step_cycle(const FastInputs& in);
   void drive(const CycleOutputs& out, const FastInputs& in);
   void publish(const FastInputs& in, const CycleOutputs& out);
-  void meter_mains();
+  void meter_mains(float speed_rpm);
+  void watch_for_knots(float cycle_current_a, std::uint32_t samples, float speed_rpm);
+  float cut_feed_rpm();
 
   SpeedIo io_;
   Scaling scaling_;
@@ -69,6 +72,9 @@ class SpeedLoop {
   TickWindow building_{};  // the window being filled
   identification::CycleMeter<float> mains_meter_;
   MainsWindow mains_sum_{};  // the cycles closed in the window being filled
+  control::LoadRiseWatch<float> rise_watch_{};
+  float knot_ceiling_rpm_ = 0.0F;           // 0: none
+  std::uint32_t ceiling_until_window_ = 0;  // held until the 40 ms loop answers this window
   std::uint32_t window_number_ = 0;
   bool window_saturated_ = false;
 };
