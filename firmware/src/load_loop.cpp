@@ -33,8 +33,13 @@ void FeedControl::set_limits(const Config& c) {
   const float setpoint = s.setpoint_a;
   const float entry = entry_rpm(c);
   float guard_rpm = entry;
+  // The load the entry feed settles to, I + T_j dI/dt: a knot at the face shows in it
+  // a lag sooner than in the load itself.
+  const float predicted_a =
+      s.load_current_a + s.load_lag_s * (s.load_current_a - entry_previous_load_a_) / kDt;
+  entry_previous_load_a_ = s.load_current_a;
   if (s.load_current_a > setpoint) {
-    guard_rpm = entry * setpoint / s.load_current_a;
+    guard_rpm = entry * setpoint / control::max(s.load_current_a, predicted_a);
     if (estimator_.health().phase == identification::EstimatorPhase::tracking &&
         !estimate_invalid_) {
       guard_rpm = control::min(guard_rpm, setpoint / estimate);
@@ -112,6 +117,7 @@ void FeedControl::step(const TickWindow& w, const LoadSample& s, const Config& c
     }
     estimator_ = identification::KjEstimator<float>(e);
     entry_windows_in_wood_ = 0;
+    entry_previous_load_a_ = s.load_current_a;
   }
   float estimate = estimator_.kj_a_per_rpm();
   const float kj_before = estimate;
@@ -215,7 +221,7 @@ void LoadLoop::start() {
   out.slow_causes = causes;
   out.window = w.number;
   out.cut_braking_m_s2 = machine_.braking_m_s2(config_);
-  out.watch = {.armed = w.state == CycleState::cut &&
+  out.watch = {.armed = (w.state == CycleState::entry || w.state == CycleState::cut) &&
                         reading_.measure == identification::LoadMeasure::waveform &&
                         config_.backoff_margin > 0.0F && !config_.monitor_only &&
                         !feed_.estimate_invalid(),

@@ -74,27 +74,42 @@ TEST(LoadBackOff, WhenTheKnotHasPassedTheFeedGoesBackToWhereItWasNotPast) {
   EXPECT_FALSE(b.step(sample(15.0, 500.0, kKj, kKj)).engaged);
 }
 
-TEST(LoadBackOff, AfterAKnotThePidMayNotRunPastTheFeedBeforeItForThreeLags) {
+// An episode through a knot, ended as the knot passes; the feed before it was 597 rpm.
+LoadBackOff<double> after_a_knot() {
   LoadBackOff<double> b;
-  const double before = 597.0;
-  b.step(sample(kSetpointA, before, kKj, kKj));
-  ASSERT_TRUE(b.step(sample(20.9, before, kKj, kKj)).engaged);
-  ASSERT_TRUE(b.step(sample(24.0, 400.0, kKj, 2.0 * kKj)).engaged);
-  ASSERT_TRUE(b.step(sample(19.0, 300.0, 2.0 * kKj, kKj)).engaged);
-  ASSERT_FALSE(b.active());
-  // The load dips under the setpoint because it lags the dip of the feed: for 3 T_j
-  // (0.45 s, 11 samples) the PID's feed is held at the start's, then it is free.
-  int bounded = 0;
-  for (int k = 0; k < 20; ++k) {
-    const auto d = b.step(sample(12.0, 597.0, kKj, kKj));
+  b.step(sample(kSetpointA, 597.0, kKj, kKj));
+  EXPECT_TRUE(b.step(sample(20.9, 597.0, kKj, kKj)).engaged);
+  EXPECT_TRUE(b.step(sample(24.0, 400.0, kKj, 2.0 * kKj)).engaged);
+  EXPECT_TRUE(b.step(sample(19.0, 300.0, 2.0 * kKj, kKj)).engaged);
+  EXPECT_FALSE(b.active());
+  return b;
+}
+
+// How many samples in a row, from the first after the episode, the PID's feed is held at
+// the feed before the knot, with the load at `load_a(k)`.
+template <typename Load>
+int samples_held(LoadBackOff<double>& b, Load load_a) {
+  int held = 0;
+  for (int k = 0; k < 40; ++k) {
+    const auto d = b.step(sample(load_a(k), 597.0, kKj, kKj));
     EXPECT_FALSE(d.engaged);
     if (d.ceiling_rpm > 0.0) {
-      EXPECT_EQ(d.ceiling_rpm, before);
-      EXPECT_EQ(bounded, k);  // from the first sample on, without a gap
-      ++bounded;
+      EXPECT_EQ(d.ceiling_rpm, 597.0);
+      EXPECT_EQ(held, k);  // from the first sample on, without a gap
+      ++held;
     }
   }
-  EXPECT_EQ(bounded, 11);
+  return held;
+}
+
+TEST(LoadBackOff, AfterAKnotThePidMayNotRunPastTheFeedBeforeIt) {
+  // The load dips under the setpoint because it lags the dip of the feed: for 3 T_j
+  // (0.45 s, 11 samples) the PID's feed is held at the start's, ...
+  auto back = after_a_knot();
+  EXPECT_EQ(samples_held(back, [](int k) { return k < 5 ? 12.0 : kSetpointA - 0.5; }), 11);
+  // ... and while it is still short of the setpoint band, up to the cluster's 1 s.
+  auto short_of_it = after_a_knot();
+  EXPECT_EQ(samples_held(short_of_it, [](int) { return 12.0; }), 25);
 }
 
 TEST(LoadBackOff, WhileTheCarriageBrakesThePredictionAnswersTheSpeedBefore) {

@@ -52,19 +52,26 @@ TEST(FeedControl, TheEntryGuardHoldsTheEntryFeedUnlessItOverloads) {
   f.step(window(CycleState::entry, entry),
          {CycleState::entry, CycleState::approach, 5.0F, entry, kSetpoint, kLagS}, kConfig, t);
   EXPECT_FLOAT_EQ(f.feed_rpm(), entry);
-  // Twice the setpoint at the face: the feed in proportion, before any estimate.
-  f.step(window(CycleState::entry, entry),
-         {CycleState::entry, CycleState::entry, 2.0F * kConfig.current_setpoint_a, entry, kSetpoint,
-          kLagS},
-         kConfig, t);
-  EXPECT_FLOAT_EQ(f.feed_rpm(), entry / 2.0F);
+  const float creep = firmware::rpm_from_m_min(kConfig.creep_feed_m_min, kConfig.feed_per_rpm_m_s);
+  const LoadSample hard{CycleState::entry,
+                        CycleState::entry,
+                        1.5F * kConfig.current_setpoint_a,
+                        entry,
+                        kSetpoint,
+                        kLagS};
+  // 1.5 times the setpoint at the face, and rising: in proportion to the load it settles
+  // to, I + T_j dI/dt = 26.9 + 3.75 x 21.9 A, which is under the creep feed.
+  f.step(window(CycleState::entry, entry), hard, kConfig, t);
+  EXPECT_FLOAT_EQ(f.feed_rpm(), creep);
+  // Settled there: in proportion to the load, before any estimate.
+  f.step(window(CycleState::entry, entry), hard, kConfig, t);
+  EXPECT_FLOAT_EQ(f.feed_rpm(), entry / 1.5F);
   // Never below the creep feed.
   f.step(window(CycleState::entry, entry),
          {CycleState::entry, CycleState::entry, 100.0F * kConfig.current_setpoint_a, entry,
           kSetpoint, kLagS},
          kConfig, t);
-  EXPECT_FLOAT_EQ(f.feed_rpm(),
-                  firmware::rpm_from_m_min(kConfig.creep_feed_m_min, kConfig.feed_per_rpm_m_s));
+  EXPECT_FLOAT_EQ(f.feed_rpm(), creep);
 }
 
 TEST(FeedControl, TheCutStartsBumplesslyFromTheCarriagesFeed) {

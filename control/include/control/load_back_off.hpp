@@ -90,9 +90,13 @@ class LoadBackOff {
     }
     if (!active_) {
       since_end_ = since_end_ < kClusterSamples + 1U ? since_end_ + 1U : since_end_;
-      const bool aftermath =
-          episodes_ > 0U && since_end_ <= kClusterSamples &&
+      // Past 3 T_j, a load still under the setpoint band is one the feed before would
+      // bring back (a cluster held the feed down longer): the PID may not race it.
+      const bool lagging =
           static_cast<Scalar>(since_end_) * in.sample_period_s < kAftermathLags * in.load_lag_s;
+      const bool short_of_band = in.load_a < in.setpoint_a - in.margin * in.setpoint_a;
+      const bool aftermath =
+          episodes_ > 0U && since_end_ <= kClusterSamples && (lagging || short_of_band);
       return {false, Scalar{0}, aftermath ? feed_before_rpm_ : Scalar{0}};
     }
     return during(in, predicted_a, rise_a, driving_rpm);

@@ -63,6 +63,7 @@ class FeedControl {
   bool estimate_invalid_ = false;  // the last K_j estimate was not a positive number
   control::LoadBackOff<float> back_off_{};
   std::uint32_t entry_windows_in_wood_ = 0;
+  float entry_previous_load_a_ = 0.0F;  // the entry guard's last window
 };
 
 // One record per board cut: from the windows of its cut, sent when its tail stop begins.
