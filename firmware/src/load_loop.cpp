@@ -87,7 +87,8 @@ void FeedControl::set_limits(const Config& c) {
       back_off_.step({s.load_current_a, s.setpoint_a, s.speed_rpm, kj_before, kj, s.load_lag_s, kDt,
                       c.backoff_margin,
                       estimator_.health().status == identification::EstimatorStatus::ok ||
-                          estimator_.health().status == identification::EstimatorStatus::clamped});
+                          estimator_.health().status == identification::EstimatorStatus::clamped,
+                      c.backoff_speed_delay});
   if (d.engaged || (d.ceiling_rpm > 0.0F && d.ceiling_rpm < feed_rpm_)) {
     pid_.switch_in(d.engaged ? d.feed_rpm : d.ceiling_rpm, error);
     feed_rpm_ = pid_.output();

@@ -20,7 +20,7 @@ constexpr double kMargin = 0.1;
 constexpr double kKj = 0.03;  // A/rpm: 597 rpm at the setpoint
 
 BackOffInput<double> sample(double load_a, double speed_rpm, double kj_before, double kj) {
-  return {load_a, kSetpointA, speed_rpm, kj_before, kj, kLagS, kPeriodS, kMargin, true};
+  return {load_a, kSetpointA, speed_rpm, kj_before, kj, kLagS, kPeriodS, kMargin, true, 0.5};
 }
 
 TEST(LoadBackOff, AtTheSetpointItNeverEngages) {
@@ -123,6 +123,23 @@ TEST(LoadBackOff, WhileTheCarriageBrakesThePredictionAnswersTheSpeedBefore) {
   ASSERT_TRUE(d.engaged);
   const double predicted = 24.0 + kLagS / kPeriodS * (24.0 - 20.9);
   EXPECT_NEAR(d.feed_rpm, 500.0 * kSetpointA / predicted, 1e-9);
+  // With no delay it is the present speed's; a delay beyond a sample is refused.
+  for (const double delay : {0.0, 1.5}) {
+    LoadBackOff<double> now;
+    auto s = sample(kSetpointA, 600.0, kKj, kKj);
+    s.speed_delay = delay;
+    now.step(s);
+    s.load_a = 20.9;
+    ASSERT_EQ(now.step(s).engaged, delay <= 1.0);
+    s.load_a = 24.0;
+    s.speed_rpm = 400.0;
+    const auto e = now.step(s);
+    if (delay <= 1.0) {
+      EXPECT_NEAR(e.feed_rpm, 400.0 * kSetpointA / predicted, 1e-9);
+    } else {
+      EXPECT_FALSE(e.engaged);
+    }
+  }
 }
 
 TEST(LoadBackOff, InAHardBandItLetsGoOnceTheLoadHasSettled) {

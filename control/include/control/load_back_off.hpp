@@ -39,6 +39,7 @@ struct BackOffInput {
   Scalar sample_period_s;
   Scalar margin;        // a share of the setpoint, and of K_j
   bool estimate_fresh;  // K_j was updated by this sample (not frozen, not rejected)
+  Scalar speed_delay;   // how many samples back the prediction answers the speed, 0 to 1
 };
 
 template <Real Scalar>
@@ -63,10 +64,10 @@ class LoadBackOff {
 
   BackOffDecision<Scalar> step(const BackOffInput<Scalar>& in) {
     const Scalar rise_a = in.load_lag_s * (in.load_a - previous_load_a_) / in.sample_period_s;
-    // The prediction answers the speed of about a sample back: the measure and its
+    // The prediction answers the speed of an earlier time: the measure and its
     // derivative are each half a sample or more behind the window's mean speed, and
-    // while the carriage brakes that is a tenth of it.
-    const Scalar driving_rpm = Scalar{0.5} * (in.speed_rpm + previous_speed_rpm_);
+    // while the carriage brakes the speed falls by a tenth in a sample.
+    const Scalar driving_rpm = in.speed_rpm - in.speed_delay * (in.speed_rpm - previous_speed_rpm_);
     const bool primed = primed_;
     previous_load_a_ = in.load_a;
     previous_speed_rpm_ = in.speed_rpm;
@@ -110,7 +111,8 @@ class LoadBackOff {
     const auto positive = [](Scalar v) { return is_finite(v) && v > Scalar{0}; };
     return is_finite(in.load_a) && positive(in.setpoint_a) && is_finite(in.speed_rpm) &&
            positive(in.kj_before) && positive(in.kj_a_per_rpm) && positive(in.load_lag_s) &&
-           positive(in.sample_period_s) && positive(in.margin);
+           positive(in.sample_period_s) && positive(in.margin) && in.speed_delay >= Scalar{0} &&
+           in.speed_delay <= Scalar{1};
   }
 
   BackOffDecision<Scalar> during(const BackOffInput<Scalar>& in, Scalar predicted_a, Scalar rise_a,

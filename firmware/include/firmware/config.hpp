@@ -32,6 +32,9 @@ struct Config {
   // The fast back-off: the load the feed settles to, I + T_j dI/dt, this far over the
   // setpoint (a share of it) brings the feed down at once. 0: off.
   float backoff_margin = 0.10F;
+  // The fast back-off's prediction answers the speed this many 40 ms samples before the
+  // window's mean: the measure and its derivative lag it by about half a sample.
+  float backoff_speed_delay = 0.5F;
   float feed_override_percent = 100.0F;  // operator override, can only lower the feed
   bool monitor_only = false;             // fixed feed, control loop open
   float monitor_feed_m_min = 20.0F;      // the fixed feed of monitor-only mode

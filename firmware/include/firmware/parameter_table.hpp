@@ -145,6 +145,8 @@ inline constexpr ParameterInfo kParameters[] = {
     {"feed_fall_m_min_per_s", "m/min/s", field(&Config::feed_fall_m_min_per_s), 1.0F, 400.0F,
      Takes::effect_now},
     {"backoff_margin", "-", field(&Config::backoff_margin), 0.0F, 1.0F, Takes::effect_now},
+    {"backoff_speed_delay", "ticks", field(&Config::backoff_speed_delay), 0.0F, 1.0F,
+     Takes::effect_now},
     {"feed_override_percent", "%", field(&Config::feed_override_percent), 10.0F, 100.0F,
      Takes::effect_now},
     {"monitor_only", "0/1", field(&Config::monitor_only), 0.0F, 1.0F, Takes::effect_now},

@@ -94,8 +94,10 @@ std::vector<std::string> controller_setup(Controller c, const plant_sim::Scenari
     case Controller::self_tuning:
       return {};
     case Controller::fixed_pid:
-      // K_j frozen at a mid-range log's: 30 cm, hardness 1, on this saw.
-      return {"SET fixed_kj_a_per_rpm " + number(s.saw.load_coefficient_a_per_rpm_cm * 30.0)};
+      // K_j frozen at a mid-range log's: 30 cm, hardness 1, on this saw. Its back-off's
+      // prediction on the present speed: the fixed loop's best (docs/bench.md).
+      return {"SET fixed_kj_a_per_rpm " + number(s.saw.load_coefficient_a_per_rpm_cm * 30.0),
+              "SET backoff_speed_delay 0"};
     case Controller::constant_feed:
       return {"SET monitor_feed_m_min " + number(constant_feed), "MONITOR ON"};
     case Controller::paper_literal:
