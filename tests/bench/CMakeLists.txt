@@ -14,3 +14,4 @@ add_dependencies(bench_pil_test saw-bench)
 saw_add_test(bench_reliability_test SOURCES reliability_test.cpp LIBS bench_core)
 # The constant-feed comparator: the feed search, its first guess, the search on the bench.
 saw_add_test(bench_constant_feed_test SOURCES constant_feed_test.cpp LIBS bench_core)
+saw_add_test(bench_causal_floor_test SOURCES causal_floor_test.cpp LIBS bench_core)

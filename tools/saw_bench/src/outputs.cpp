@@ -159,6 +159,12 @@ nlohmann::json summary_json(const RunResult& r, const plant_sim::Scenario& s, Co
   j["mean_feed_m_min"] = m.mean_feed_m_min;
   j["overtravel_m"] = m.overtravel_m;
   j["cut_limit_a"] = r.limits.oracle_limit_a();
+  if (r.floor_computed) {
+    j["floor_throughput_ratio"] = r.floor.throughput_ratio;
+    j["floor_peak_a"] = r.floor.current_peak_a;
+    j["floor_overcurrent_a_s"] = r.floor.overcurrent_a_s;
+    j["floor_rms_error_a"] = r.floor.current_rms_error_a;
+  }
   j["identified"] = identified_json(r);
   j["faults"] = r.faults;
   j["expected_faults"] = s.expected_faults;

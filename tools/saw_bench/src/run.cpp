@@ -8,6 +8,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "bench/causal_floor.hpp"
 #include "bench/constant_feed.hpp"
 #include "bench/qemu_saw.hpp"
 #include "bench/speed_lag_truth.hpp"
@@ -361,6 +362,13 @@ void cut_the_log(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, Ru
   }
   r.metrics = compute_metrics(samples, log, r.limits);
   r.true_no_load_current_a = saw.plant().saw().no_load_current_a();
+  if (keep_trace) {
+    const plant_sim::Sawmill& plant = saw.plant();
+    r.floor = causal_floor(log, plant.scenario().saw, r.limits,
+                           drive_ability(plant.drive().parameters(), plant.moving_mass_kg(),
+                                         r.limits.current_limit_a));
+    r.floor_computed = true;
+  }
   r.sim_time_s = saw.plant().truth().time_s - start_s;
 }
 

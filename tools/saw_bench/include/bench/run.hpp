@@ -81,6 +81,10 @@ struct RunResult {
   // firmware's measure at the operating point (the current limit) where it was taken.
   double entry_batch_kj_a_per_rpm = 0.0;
   double entry_true_kj_a_per_rpm = 0.0;
+  // The causal floor's run on this log and machine (causal_floor.hpp); only a run that
+  // keeps its trace computes it, a population does not.
+  bool floor_computed = false;
+  Metrics floor;
   bool stopping_fault = false;  // one of them stops the cut (not a warning)
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;

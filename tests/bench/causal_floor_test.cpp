@@ -1,0 +1,90 @@
+// The causal floor on hand-made logs, on the in-model (first-order) saw where its peak
+// can be worked out on paper, and the drive's ability from its parameters.
+#include "bench/causal_floor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using bench::kFeedPerRpmMS;
+using bench::RunLimits;
+
+constexpr double kKappa = 0.001196;  // A/rpm per cm
+constexpr double kLagS = 0.15;
+constexpr double kLimitA = 17.9;
+constexpr RunLimits kLimits{8.0, 0.15, 80.0, kLimitA};
+constexpr bench::DriveAbility kDrive{2.0, 3.0};
+
+plant_sim::SawSpec first_order_saw() {
+  plant_sim::SawSpec s{kLimitA, 18.0, kKappa, kLagS};
+  s.model = plant_sim::SawModel::first_order;
+  s.ripple_fraction = 0.0;
+  return s;
+}
+
+plant_sim::LogSpec uniform_log(double length_m, double diameter_cm) {
+  return {length_m, diameter_cm, diameter_cm, 1.0, {}, {}};
+}
+
+TEST(CausalFloor, AUniformLogIsCutAtTheLimitWithNoOvercurrent) {
+  const plant_sim::LogProfile log(uniform_log(4.0, 30.0), kKappa);
+  const bench::Metrics m = bench::causal_floor(log, first_order_saw(), kLimits, kDrive);
+  ASSERT_TRUE(m.cut_complete);
+  // Out of the entry the feed rises to the limit's at 2 m/s^2 and the load follows it
+  // from below: nothing over the limit, and throughput short of 1 only by the ramp.
+  EXPECT_LT(m.overcurrent_a_s, 1e-6);
+  EXPECT_LE(m.current_peak_a, kLimitA + 1e-6);
+  EXPECT_GT(m.throughput_ratio, 0.97);
+  EXPECT_LT(m.throughput_ratio, 1.0);
+}
+
+TEST(CausalFloor, AStepInKjPeaksWhereThePaperSaysItMust) {
+  // A hard band of 1.5x from 2 m: the feed holds 5 ms, then brakes at 3 m/s^2 from
+  // v1 to v1 / 1.5; the load, at the limit L before, heads for 1.5 L through the lag.
+  // With u(t) = 1.5 L v(t) / v1, after the delay d the input falls at s = 1.5 L a / v1 and
+  // I(d) = 1.5 L - 0.5 L e^(-d/T). I peaks where dI/dt = 0, which is where I = u:
+  //   e^(-theta/T) = s T / (1.5 L + s T - I(d)),   peak = 1.5 L - s theta.
+  plant_sim::LogSpec spec = uniform_log(4.0, 30.0);
+  spec.knots = {{2.0, 1.0, 1.5}};
+  const plant_sim::LogProfile log(spec, kKappa);
+  const bench::Metrics m = bench::causal_floor(log, first_order_saw(), kLimits, kDrive);
+  ASSERT_TRUE(m.cut_complete);
+  const double v1 = kFeedPerRpmMS * kLimitA / (kKappa * 30.0);
+  const double d = bench::kFloorDetectionDelayS;
+  const double s = 1.5 * kLimitA * kDrive.braking_m_s2 / v1;
+  const double at_d = 1.5 * kLimitA - 0.5 * kLimitA * std::exp(-d / kLagS);
+  const double theta = kLagS * std::log((1.5 * kLimitA + s * kLagS - at_d) / (s * kLagS));
+  ASSERT_LT(theta, (v1 - v1 / 1.5) / kDrive.braking_m_s2);  // during the braking
+  EXPECT_NEAR(m.current_peak_a, 1.5 * kLimitA - s * theta, 0.02);
+  EXPECT_GT(m.overcurrent_a_s, 0.0);
+}
+
+TEST(CausalFloor, ALaterDetectionCostsMore) {
+  plant_sim::LogSpec spec = uniform_log(4.0, 30.0);
+  spec.knots = {{2.0, 0.06, 1.8}};
+  const plant_sim::LogProfile log(spec, kKappa);
+  const auto soon = bench::causal_floor(log, first_order_saw(), kLimits, kDrive, 0.005);
+  const auto late = bench::causal_floor(log, first_order_saw(), kLimits, kDrive, 0.045);
+  EXPECT_LT(soon.current_peak_a, late.current_peak_a - 0.5);
+  EXPECT_LT(soon.current_rms_error_a, late.current_rms_error_a);
+}
+
+TEST(DriveAbility, TheCurrentLimitsTorqueOnTheWholeInertia) {
+  // The paper's drive: 1.297 N m/A at 82 A on a radius of 9.36 mm, 11.4 kN; the shaft's
+  // 0.11 kg m^2 is 1 256 kg at the rails. Friction and feed force brake and hold back.
+  const plant_sim::DriveParameters drive;
+  const auto a = bench::drive_ability(drive, 1500.0, 0.0);
+  const double r = drive.carriage.effective_radius_m();
+  const double force = drive.motor.torque_nm_per_a() * 82.0 / r;
+  const double mass = 1500.0 + 0.11 / (r * r);
+  const double friction = 0.01 * 1500.0 * 9.81;
+  EXPECT_NEAR(a.acceleration_m_s2, (force - friction) / mass, 1e-9);
+  EXPECT_NEAR(a.braking_m_s2, (force + friction) / mass, 1e-9);
+  const auto cutting = bench::drive_ability(drive, 1500.0, 17.9);
+  EXPECT_LT(cutting.acceleration_m_s2, a.acceleration_m_s2);
+  EXPECT_GT(cutting.braking_m_s2, a.braking_m_s2);
+}
+
+}  // namespace

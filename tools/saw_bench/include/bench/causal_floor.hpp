@@ -1,0 +1,38 @@
+// The causal floor (docs/bench.md): beside the oracle, which knows the whole log, the
+// best that any controller without preview could do on this run's saw and carriage. Its
+// feed
+//   - knows the true K_j at the blade one detection delay late (one 5 ms sample);
+//   - heads for the oracle's feed there, min(max feed, K1 limit / K_j), the entry speed on
+//     the entry;
+//   - gets there as fast as the carriage drive can, at its current limit with this run's
+//     moving mass, friction and the cut's feed force counted;
+// and the saw's current follows it through the saw's own lag, on a copy of the run's saw
+// motor. The floor's run is judged by compute_metrics, as the firmware's is.
+#pragma once
+
+#include "bench/metrics.hpp"
+#include "plant_sim/drive.hpp"
+#include "plant_sim/log_profile.hpp"
+#include "plant_sim/scenario.hpp"
+
+namespace bench {
+
+struct DriveAbility {
+  double acceleration_m_s2;
+  double braking_m_s2;
+};
+
+// The carriage's acceleration and braking at the converter's current limit: its torque
+// on the motor shaft's inertia, the gearbox's and the moving mass's, against or with the
+// rolling friction and the feed force of a cut at `saw_load_a`.
+DriveAbility drive_ability(const plant_sim::DriveParameters& drive, double moving_mass_kg,
+                           double saw_load_a);
+
+inline constexpr double kFloorDetectionDelayS = 0.005;
+
+// The floor's run from 5 cm before the log's face to its end.
+Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec& saw,
+                     const RunLimits& limits, const DriveAbility& drive,
+                     double detection_delay_s = kFloorDetectionDelayS);
+
+}  // namespace bench

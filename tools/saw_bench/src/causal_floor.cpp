@@ -1,0 +1,65 @@
+#include "bench/causal_floor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <vector>
+
+#include "plant_sim/saw_load.hpp"
+
+namespace bench {
+namespace {
+
+constexpr double kPlantStepS = 0.0005;  // the plant's step, as in the bench's runs
+constexpr int kStepsPerSample = 2;      // the metrics' 1 ms
+constexpr double kIdleS = 2.0;          // the saw idles to its steady no-load first
+constexpr double kLeadInM = 0.05;
+constexpr double kGravity = 9.81;
+
+}  // namespace
+
+DriveAbility drive_ability(const plant_sim::DriveParameters& d, double moving_mass_kg,
+                           double saw_load_a) {
+  const double r = d.carriage.effective_radius_m();
+  const double force_n = d.motor.torque_nm_per_a() * d.converter.current_limit_a / r;
+  const double mass_kg =
+      moving_mass_kg + (d.motor.rotor_inertia_kg_m2 + d.carriage.gear_inertia_kg_m2) / (r * r);
+  const double drag_n = d.carriage.rolling_resistance * moving_mass_kg * kGravity +
+                        d.carriage.feed_force_n_per_a * saw_load_a;
+  return {(force_n - drag_n) / mass_kg, (force_n + drag_n) / mass_kg};
+}
+
+Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec& saw,
+                     const RunLimits& limits, const DriveAbility& drive, double detection_delay_s) {
+  plant_sim::SawLoad load(saw);
+  for (double t = 0.0; t < kIdleS; t += kPlantStepS) {
+    load.step(kPlantStepS, 0.0);
+  }
+  const double no_load_a = load.no_load_current_a();
+  // Where the blade was one detection delay ago, a step at a time.
+  const auto delay_steps = static_cast<std::size_t>(std::lround(detection_delay_s / kPlantStepS));
+  double x = -kLeadInM;
+  double v = limits.entry_speed_m_min / 60.0;
+  std::deque<double> seen(delay_steps + 1, x);
+  std::vector<Sample> trace;
+  const double length = log.length_m();
+  const auto budget = static_cast<long>(4.0 * (oracle_cut_time_s(log, limits) + 10.0) /
+                                        kPlantStepS);  // a run that stalls
+  for (long k = 0; k < budget && x <= length + 0.01; ++k) {
+    const double target = oracle_speed_m_s(log, limits, seen.front());
+    v += std::clamp(target - v, -drive.braking_m_s2 * kPlantStepS,
+                    drive.acceleration_m_s2 * kPlantStepS);
+    const double kj = log.kj_a_per_rpm(x);
+    load.step(kPlantStepS, kj * v / kFeedPerRpmMS);
+    x += v * kPlantStepS;
+    seen.pop_front();
+    seen.push_back(x);
+    if (k % kStepsPerSample == 0) {
+      trace.push_back({static_cast<double>(k) * kPlantStepS, x, load.stator_current_a() - no_load_a,
+                       v, kj, kj});
+    }
+  }
+  return compute_metrics(trace, log, limits);
+}
+
+}  // namespace bench
