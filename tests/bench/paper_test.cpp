@@ -69,7 +69,7 @@ TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
   EXPECT_LE(m.throughput_ratio, 1.0);  // at the limit, not through it
   EXPECT_LT(m.overtravel_m, 0.05);     // sawn through, and no further
   EXPECT_LE(rms_error_outside(r, 1.15, 1.6), 0.05 * paper().saw.current_limit_a);
-  EXPECT_LE(m.current_rms_error_a, 1.1);  // measured 0.989 A
+  EXPECT_LE(m.current_rms_error_a, 1.1);  // measured 0.986 A
   EXPECT_LE(m.kj_rms_rel_error, 0.09);    // measured 0.060
   // The entry's batch K_j, against the plant's gain in the firmware's measure at the
   // operating point (the paper's I - I0 finds 0.41 of it: docs/bench.md).

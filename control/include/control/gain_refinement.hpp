@@ -84,15 +84,18 @@ constexpr bool solve_damped(const Scalar (&normal)[3][3], const Scalar (&gradien
 }  // namespace detail
 
 // Refines a stable start. If the start is unstable or diverges, it is returned as is
-// with cost +infinity, and the caller must not use it.
+// with cost +infinity, and the caller must not use it. Never inlined: at -O3 GCC put a
+// copy at each of the tuner's four calls, 2 to 3 KB of the MCU's flash apiece, for a
+// call's cost against a refinement's thousands of instructions.
 template <Real Scalar>
-constexpr RefinementResult<Scalar> refine_gains(const RefinementProblem<Scalar>& problem,
-                                                const PidCoefficients<Scalar>& start,
-                                                int iterations) {
+[[gnu::noinline]] constexpr RefinementResult<Scalar> refine_gains(
+    const RefinementProblem<Scalar>& problem, const PidCoefficients<Scalar>& start,
+    int iterations) {
   constexpr Scalar kInitialDamping = static_cast<Scalar>(1e-3);
   constexpr Scalar kDampingDown = static_cast<Scalar>(0.3);
   constexpr Scalar kDampingUp = Scalar{10};
   constexpr Scalar kMaxDamping = static_cast<Scalar>(1e8);
+  constexpr Scalar kConverged = Scalar{16} * std::numeric_limits<Scalar>::epsilon();
   RefinementResult<Scalar> result{start, std::numeric_limits<Scalar>::infinity(), 0};
   if (!start.finite() || !closed_loop_stable(problem.model, start, problem.max_pole_radius)) {
     return result;
@@ -124,11 +127,17 @@ constexpr RefinementResult<Scalar> refine_gains(const RefinementProblem<Scalar>&
                                                false}
                : step_cost_linearisation(problem.model, candidate, problem.weight, problem.horizon);
       if (is_finite(there.cost) && there.cost < result.cost) {
+        // A step that gains no more than the scalar's rounding has converged: the next
+        // ones would only move the gains within it.
+        const bool converged = result.cost - there.cost <= kConverged * result.cost;
         result.normalised = candidate;
         result.cost = there.cost;
         ++result.accepted_steps;
         here = there;
         accepted = true;
+        if (converged) {
+          break;
+        }
       }
     }
     mu = accepted ? max(mu * kDampingDown, static_cast<Scalar>(1e-9))

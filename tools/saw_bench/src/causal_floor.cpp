@@ -32,7 +32,7 @@ DriveAbility drive_ability(const plant_sim::DriveParameters& d, double moving_ma
 Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec& saw,
                      const RunLimits& limits, const DriveAbility& drive, double detection_delay_s) {
   plant_sim::SawLoad load(saw);
-  for (double t = 0.0; t < kIdleS; t += kPlantStepS) {
+  for (long k = 0; k < std::lround(kIdleS / kPlantStepS); ++k) {
     load.step(kPlantStepS, 0.0);
   }
   const double no_load_a = load.no_load_current_a();
