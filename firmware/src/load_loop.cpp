@@ -2,6 +2,7 @@
 // tick, its parts are inlined into tick().
 #include "firmware/load_loop.hpp"
 
+#include "control/load_prediction.hpp"
 #include "control/numeric.hpp"
 #include "firmware/derived_config.hpp"
 #include "firmware/seams.hpp"
@@ -36,7 +37,8 @@ void FeedControl::set_limits(const Config& c) {
   // The load the entry feed settles to, I + T_j dI/dt: a knot at the face shows in it
   // a lag sooner than in the load itself.
   const float predicted_a =
-      s.load_current_a + s.load_lag_s * (s.load_current_a - entry_previous_load_a_) / kDt;
+      s.load_current_a +
+      control::lag_rise_a(s.load_current_a, entry_previous_load_a_, s.load_lag_s, kDt);
   entry_previous_load_a_ = s.load_current_a;
   if (s.load_current_a > setpoint) {
     guard_rpm = entry * setpoint / control::max(s.load_current_a, predicted_a);
@@ -122,7 +124,7 @@ void FeedControl::step(const TickWindow& w, const LoadSample& s, const Config& c
   }
   float estimate = estimator_.kj_a_per_rpm();
   const float kj_before = estimate;
-  if (s.state == CycleState::entry || s.state == CycleState::cut) {
+  if (in_wood(s.state)) {
     estimator_.update({s.load_current_a, s.speed_rpm}, {excited_in_wood(w, s), w.saturated});
     estimate = seams::estimate_in_use(estimator_.kj_a_per_rpm());
   }
@@ -222,15 +224,14 @@ void LoadLoop::start() {
   out.slow_causes = causes;
   out.window = w.number;
   out.cut_braking_m_s2 = machine_.braking_m_s2(config_);
-  out.watch = {.armed = (w.state == CycleState::entry || w.state == CycleState::cut) &&
-                        reading_.measure == identification::LoadMeasure::waveform &&
-                        config_.backoff_margin > 0.0F && !config_.monitor_only &&
-                        !feed_.estimate_invalid(),
-               .measure = reading_.config,
-               .setpoint_a = s.setpoint_a,
-               .kj_a_per_rpm = feed_.estimator().kj_a_per_rpm(),
-               .load_lag_s = s.load_lag_s,
-               .margin = config_.backoff_margin};
+  out.watch = {
+      .armed = in_wood(w.state) && reading_.measure == identification::LoadMeasure::waveform &&
+               config_.backoff_margin > 0.0F && !config_.monitor_only && !feed_.estimate_invalid(),
+      .measure = identification::terms_of(reading_.config),
+      .setpoint_a = s.setpoint_a,
+      .kj_a_per_rpm = feed_.estimator().kj_a_per_rpm(),
+      .load_lag_s = s.load_lag_s,
+      .margin = config_.backoff_margin};
   return out;
 }
 

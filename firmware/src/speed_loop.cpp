@@ -229,8 +229,7 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
                                                               std::uint32_t samples,
                                                               float speed_rpm) {
   const RiseWatchSetting& s = load_.watch;
-  const bool in_wood = cycle_.state() == CycleState::entry || cycle_.state() == CycleState::cut;
-  if (!s.armed || !in_wood || scaling_.waveform_rate_hz == 0U) {
+  if (!s.armed || !in_wood(cycle_.state()) || scaling_.waveform_rate_hz == 0U) {
     rise_watch_.reset();
     return;
   }
@@ -248,8 +247,7 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
 
 [[gnu::always_inline]] inline float SpeedLoop::cut_feed_rpm() {
   const bool answered = static_cast<std::int32_t>(load_.window - ceiling_until_window_) >= 0;
-  const bool in_wood = cycle_.state() == CycleState::entry || cycle_.state() == CycleState::cut;
-  if (knot_ceiling_rpm_ > 0.0F && !answered && in_wood) {
+  if (knot_ceiling_rpm_ > 0.0F && !answered && in_wood(cycle_.state())) {
     // Never under the cut's floor, which the PID and the back-off keep too.
     const float floor_rpm = rpm_from_m_min(config_.min_cut_feed_m_min, config_.feed_per_rpm_m_s);
     return control::min(load_.feed_rpm, control::max(knot_ceiling_rpm_, floor_rpm));

@@ -24,6 +24,7 @@
 
 #include <cstdint>
 
+#include "control/load_prediction.hpp"
 #include "control/numeric.hpp"
 
 namespace control {
@@ -63,7 +64,8 @@ class LoadBackOff {
   void reset() { *this = LoadBackOff{}; }
 
   BackOffDecision<Scalar> step(const BackOffInput<Scalar>& in) {
-    const Scalar rise_a = in.load_lag_s * (in.load_a - previous_load_a_) / in.sample_period_s;
+    const Scalar rise_a =
+        lag_rise_a(in.load_a, previous_load_a_, in.load_lag_s, in.sample_period_s);
     // The prediction answers the speed of an earlier time: the measure and its
     // derivative are each half a sample or more behind the window's mean speed, and
     // while the carriage brakes the speed falls by a tenth in a sample.

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 
+#include "control/load_prediction.hpp"
 #include "control/numeric.hpp"
 
 namespace control {
@@ -47,12 +48,11 @@ class LoadRiseWatch {
     }
     const Scalar pair_a = Scalar{0.5} * (in.load_a + last_cycle_a_);
     // Pair to pair is one cycle on: the derivative spans one cycle.
-    const Scalar rise_a = in.load_lag_s * (pair_a - last_pair_a_) / in.cycle_s;
+    const Scalar predicted_a = pair_a + lag_rise_a(pair_a, last_pair_a_, in.load_lag_s, in.cycle_s);
     const bool primed = cycles_ >= 2U;
     last_cycle_a_ = in.load_a;
     last_pair_a_ = pair_a;
     cycles_ = cycles_ < 2U ? cycles_ + 1U : cycles_;
-    const Scalar predicted_a = pair_a + rise_a;
     const Scalar over = Scalar{1} + in.margin;
     if (!primed || !(pair_a > in.setpoint_a) || !(predicted_a > over * in.setpoint_a) ||
         !(predicted_a > over * in.kj_a_per_rpm * in.speed_rpm)) {

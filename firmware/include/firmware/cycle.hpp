@@ -30,6 +30,12 @@ enum class CycleState : std::uint8_t {
 
 const char* name(CycleState s);
 
+// The blade is in the wood or about to be: the states that identify K_j and watch for
+// knots.
+constexpr bool in_wood(CycleState s) {
+  return s == CycleState::entry || s == CycleState::cut;
+}
+
 enum class CycleCommand : std::uint8_t {
   log_loaded,
   start,

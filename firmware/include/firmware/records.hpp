@@ -57,12 +57,12 @@ struct FastStatus {
 };
 
 // What the 5 ms loop's knot watch (control/load_rise_watch.hpp) needs of the 40 ms
-// loop, in its load measure; armed only in the cut, on the waveform measure, with the
+// loop, in its load measure; armed only in the entry and the cut, on the waveform measure, with the
 // back-off on and a valid estimate.
 struct RiseWatchSetting {
   bool armed;
-  identification::LoadMeasureConfig<float> measure;  // the cycle RMS current to the load
-  float setpoint_a;                                  // after the override
+  identification::LoadMeasureTerms<float> measure;  // the cycle RMS current to the load
+  float setpoint_a;                                 // after the override
   float kj_a_per_rpm;
   float load_lag_s;
   float margin;

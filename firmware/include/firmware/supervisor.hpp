@@ -328,7 +328,7 @@ struct SlowCheckInputs {
 // The causes the 40 ms loop sees present now: identification, tuning, the link.
 inline std::uint32_t slow_causes(const SlowCheckInputs& in, const Config& c) {
   std::uint32_t causes = 0;
-  const bool identifying = in.state == CycleState::entry || in.state == CycleState::cut;
+  const bool identifying = in_wood(in.state);
   if (identifying && in.consecutive_rejected >= c.estimator_reject_limit) {
     causes |= bit(Fault::estimator_unhealthy);
   }

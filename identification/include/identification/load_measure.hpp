@@ -64,17 +64,37 @@ constexpr Scalar linearised_scale(const LoadMeasureConfig<Scalar>& c) {
   return rated_active > Scalar{0} && rated_rise > Scalar{0} ? rated_rise / rated_active : Scalar{0};
 }
 
+// The measure's constants worked out once, for a caller that converts every mains cycle
+// (the 5 ms knot watch). scale 0: the paper's I - I0.
+template <Real Scalar>
+struct LoadMeasureTerms {
+  Scalar scale;
+  Scalar magnetising_sq_a2;
+  Scalar no_load_active_a;
+  Scalar no_load_current_a;
+};
+
+template <Real Scalar>
+constexpr LoadMeasureTerms<Scalar> terms_of(const LoadMeasureConfig<Scalar>& c) {
+  return {c.measure == LoadMeasure::linearised ? linearised_scale(c) : Scalar{0},
+          magnetising_sq_a2(c), no_load_active_a(c), c.no_load_current_a};
+}
+
 // The load in amperes of the chosen measure; below the magnetising current (noise at no
 // load) the active part is taken as zero, so the measure reads -I_p0 scaled, not NaN.
 template <Real Scalar>
-constexpr Scalar load_from_current_a(Scalar stator_a, const LoadMeasureConfig<Scalar>& c) {
-  const Scalar scale = c.measure == LoadMeasure::linearised ? linearised_scale(c) : Scalar{0};
-  if (scale == Scalar{0}) {
-    return stator_a - c.no_load_current_a;
+constexpr Scalar load_from_current_a(Scalar stator_a, const LoadMeasureTerms<Scalar>& t) {
+  if (t.scale == Scalar{0}) {
+    return stator_a - t.no_load_current_a;
   }
-  const Scalar active_sq = stator_a * stator_a - magnetising_sq_a2(c);
+  const Scalar active_sq = stator_a * stator_a - t.magnetising_sq_a2;
   const Scalar active = active_sq > Scalar{0} ? control::sqrt(active_sq) : Scalar{0};
-  return scale * (active - no_load_active_a(c));
+  return t.scale * (active - t.no_load_active_a);
+}
+
+template <Real Scalar>
+constexpr Scalar load_from_current_a(Scalar stator_a, const LoadMeasureConfig<Scalar>& c) {
+  return load_from_current_a(stator_a, terms_of(c));
 }
 
 // The stator current at which the measure reads load_a: its inverse, for settings and

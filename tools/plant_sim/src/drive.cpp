@@ -92,17 +92,26 @@ void CarriageDrive::step_current(double dt_s, double reference_a) {
       s_.enabled ? std::clamp(wanted_v, -v_max, v_max) : emf;  // open circuit: the EMF
 }
 
+double DriveParameters::shaft_inertia_kg_m2(double moving_mass_kg) const {
+  const double radius = carriage.effective_radius_m();
+  return motor.rotor_inertia_kg_m2 + carriage.gear_inertia_kg_m2 + moving_mass_kg * radius * radius;
+}
+
+double DriveParameters::resisting_torque_nm(double moving_mass_kg, double cutting_force_n) const {
+  const double radius = carriage.effective_radius_m();
+  const double rolling_torque = carriage.rolling_resistance * moving_mass_kg * kGravity * radius;
+  return rolling_torque + cutting_force_n * radius;
+}
+
 void CarriageDrive::step_mechanics(double dt_s, double cutting_force_n, double moving_mass_kg,
                                    bool forward, bool reverse) {
   const CarriageParameters& c = p_.carriage;
   const double radius = c.effective_radius_m();
-  const double inertia =
-      p_.motor.rotor_inertia_kg_m2 + c.gear_inertia_kg_m2 + moving_mass_kg * radius * radius;
+  const double inertia = p_.shaft_inertia_kg_m2(moving_mass_kg);
   const double motor_torque = p_.motor.torque_nm_per_a() * s_.armature_current_a;
   const double rolling_torque = c.rolling_resistance * moving_mass_kg * kGravity * radius;
   const double n = s_.speed_rpm;
-  // Resistances that only oppose motion: rail friction, and the wood against the feed.
-  const double resisting = rolling_torque + cutting_force_n * radius;
+  const double resisting = p_.resisting_torque_nm(moving_mass_kg, cutting_force_n);
   if (n == 0.0) {
     const double breakaway = c.breakaway_ratio * rolling_torque + cutting_force_n * radius;
     // The direction enables do not let the drive start the carriage against the

@@ -6,27 +6,26 @@
 #include <vector>
 
 #include "plant_sim/saw_load.hpp"
+#include "plant_sim/sawmill.hpp"
 
 namespace bench {
 namespace {
 
-constexpr double kPlantStepS = 0.0005;  // the plant's step, as in the bench's runs
-constexpr int kStepsPerSample = 2;      // the metrics' 1 ms
-constexpr double kIdleS = 2.0;          // the saw idles to its steady no-load first
+constexpr double kPlantStepS = plant_sim::kStepS;  // as in the bench's runs
+constexpr int kStepsPerSample = 2;                 // the metrics' 1 ms
+constexpr double kIdleS = 2.0;                     // the saw idles to its steady no-load first
 constexpr double kLeadInM = 0.05;
-constexpr double kGravity = 9.81;
 
 }  // namespace
 
 DriveAbility drive_ability(const plant_sim::DriveParameters& d, double moving_mass_kg,
                            double saw_load_a) {
-  const double r = d.carriage.effective_radius_m();
-  const double force_n = d.motor.torque_nm_per_a() * d.converter.current_limit_a / r;
-  const double mass_kg =
-      moving_mass_kg + (d.motor.rotor_inertia_kg_m2 + d.carriage.gear_inertia_kg_m2) / (r * r);
-  const double drag_n = d.carriage.rolling_resistance * moving_mass_kg * kGravity +
-                        d.carriage.feed_force_n_per_a * saw_load_a;
-  return {(force_n - drag_n) / mass_kg, (force_n + drag_n) / mass_kg};
+  const double torque_nm = d.motor.torque_nm_per_a() * d.converter.current_limit_a;
+  const double drag_nm =
+      d.resisting_torque_nm(moving_mass_kg, d.carriage.feed_force_n_per_a * saw_load_a);
+  // Shaft acceleration [rad/s^2] times the radius: the carriage's.
+  const double per_nm = d.carriage.effective_radius_m() / d.shaft_inertia_kg_m2(moving_mass_kg);
+  return {(torque_nm - drag_nm) * per_nm, (torque_nm + drag_nm) * per_nm};
 }
 
 Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec& saw,

@@ -4,11 +4,12 @@
 
 #include "control/incremental_pi.hpp"
 #include "plant_sim/saw_load.hpp"
+#include "plant_sim/sawmill.hpp"
 
 namespace bench {
 namespace {
 
-constexpr double kPlantStepS = 0.0005;
+constexpr double kPlantStepS = plant_sim::kStepS;
 constexpr int kStepsPerTick = 10;  // the 5 ms speed loop
 constexpr double kSettleS = 2.0;
 constexpr double kMeasureS = 1.0;

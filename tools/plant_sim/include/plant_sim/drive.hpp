@@ -48,6 +48,11 @@ struct DriveParameters {
   MotorParameters motor;
   ConverterParameters converter;
   CarriageParameters carriage;
+
+  // Everything the motor turns, at its shaft: rotor, gearbox and the moving mass.
+  double shaft_inertia_kg_m2(double moving_mass_kg) const;
+  // What only opposes motion, at the shaft: rail friction and the wood against the feed.
+  double resisting_torque_nm(double moving_mass_kg, double cutting_force_n) const;
 };
 
 // What reaches the drive's terminals, after the computer/backup select relay.
