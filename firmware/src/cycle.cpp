@@ -213,6 +213,7 @@ void CarriageCycle::step_cut(const CycleInputs& in, const Config& c, CycleOutput
   out.braking = true;  // the feed backs off at the braking rate; the PID limits it
   // As fast as the drive can, once it is known: a knot gives no time to spare.
   out.braking_m_s2 = in.cut_braking_m_s2;
+  out.feed_forward_rpm_per_s_per_a = in.knot_rpm_per_s_per_a;
   out.cutting = true;
   out.cut_position_m = in.position_m - face_position_m_ - c.face_beam_to_blade_m;
   // The tail sensor fires tail_warning_m before the tail leaves the blade. The cut goes

@@ -224,6 +224,8 @@ void LoadLoop::start() {
   out.slow_causes = causes;
   out.window = w.number;
   out.cut_braking_m_s2 = machine_.braking_m_s2(config_);
+  out.drive_rpm_per_s_per_a = machine_.lags().acceleration_rpm_per_s_per_a;
+  out.backing_off = feed_.backing_off();
   out.watch = {
       .armed = in_wood(w.state) && reading_.measure == identification::LoadMeasure::waveform &&
                config_.backoff_margin > 0.0F && !config_.monitor_only && !feed_.estimate_invalid(),

@@ -113,6 +113,8 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
 
 [[gnu::always_inline]] inline CycleOutputs SpeedLoop::step_cycle(const FastInputs& in) {
   FaultSet& faults = supervisor_.faults();
+  // Through a knot the carriage brakes at what the drive can do.
+  const bool knot = config_.knot_feed_forward && (knot_ceiling_rpm_ > 0.0F || load_.backing_off);
   const CycleInputs ci{.speed_rpm = in.speed_rpm,
                        .position_m = odometry_.position_m(),
                        .at_loading = in.at_loading,
@@ -122,6 +124,7 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
                        .cut_feed_rpm = cut_feed_rpm(),
                        .estimator_ready = load_.estimator_ready,
                        .cut_braking_m_s2 = load_.cut_braking_m_s2,
+                       .knot_rpm_per_s_per_a = knot ? load_.drive_rpm_per_s_per_a : 0.0F,
                        .current_gone = load_.current_gone,
                        .cutting_current = load_.cutting_current,
                        .reaction = faults.worst(),
@@ -196,17 +199,23 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
 }
 
 // The waveform converter's samples since the last tick, through the cycle meter; each
-// cycle it closes goes into the window's mains record and to the knot watch. An overrun
-// lost samples, so the cycle under way is dropped, not measured short.
+// cycle it closes goes into the window's mains record and, with the carriage's mean
+// speed over it, to the knot watch. An overrun lost samples, so the cycle under way is
+// dropped, not measured short, and the watch starts again.
 [[gnu::always_inline]] inline void SpeedLoop::meter_mains(float speed_rpm) {
   if (io_.waveform == nullptr) {
     return;
   }
+  cycle_speed_sum_rpm_ += speed_rpm;
+  ++cycle_ticks_;
   hal::WaveformSample samples[kWaveformSamplesPerTick];
   const auto got = io_.waveform->read(samples, kWaveformSamplesPerTick);
   if (!got.ok()) {
     mains_meter_.restart();
     rise_watch_.reset();
+    hard_wood_ceiling_rpm_ = 0.0F;
+    cycle_speed_sum_rpm_ = 0.0F;
+    cycle_ticks_ = 0;
     return;
   }
   for (std::size_t i = 0; i < got.value; ++i) {
@@ -217,7 +226,10 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
       mains_sum_.active_current_a += c.active_current_a;
       mains_sum_.reactive_current_a += c.reactive_current_a;
       ++mains_sum_.cycles;
-      watch_for_knots(c.current_rms_a, c.samples, speed_rpm);
+      const float cycle_rpm = cycle_speed_sum_rpm_ / static_cast<float>(cycle_ticks_);
+      cycle_speed_sum_rpm_ = 0.0F;
+      cycle_ticks_ = 0;
+      watch_for_knots(c.current_rms_a, c.samples, speed_rpm, cycle_rpm);
     }
   }
 }
@@ -227,22 +239,32 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
 // them too, and takes the feed from there.
 [[gnu::always_inline]] inline void SpeedLoop::watch_for_knots(float cycle_current_a,
                                                               std::uint32_t samples,
-                                                              float speed_rpm) {
+                                                              float speed_rpm, float cycle_rpm) {
   const RiseWatchSetting& s = load_.watch;
   if (!s.armed || !in_wood(cycle_.state()) || scaling_.waveform_rate_hz == 0U) {
     rise_watch_.reset();
+    hard_wood_ceiling_rpm_ = 0.0F;
     return;
   }
   // The first ceiling stands until the answer: later cycles of the same knot come
   // while the carriage brakes, so their speed is not the one that raised the load.
-  const float ceiling_rpm =
-      rise_watch_.step({identification::load_from_current_a(cycle_current_a, s.measure),
-                        static_cast<float>(samples) / static_cast<float>(scaling_.waveform_rate_hz),
-                        speed_rpm, s.setpoint_a, s.kj_a_per_rpm, s.load_lag_s, s.margin});
+  const float ceiling_rpm = rise_watch_.step(
+      {identification::load_from_current_a(cycle_current_a, s.measure),
+       static_cast<float>(samples) / static_cast<float>(scaling_.waveform_rate_hz), speed_rpm,
+       cycle_rpm, s.setpoint_a, s.kj_a_per_rpm, s.load_lag_s, s.margin});
   if (ceiling_rpm > 0.0F && !(knot_ceiling_rpm_ > 0.0F)) {
     knot_ceiling_rpm_ = ceiling_rpm;
     ceiling_until_window_ = window_number_ + 1U;
   }
+  // While the 40 ms loop backs off, its estimate may be frozen (the drive at its limit
+  // while braking) at the wood before the knot, and it comes back to the feed that wood
+  // allows as soon as its windows' load falls. Where the cycles say the wood in the
+  // blade is still harder than that by twice the margin, a hard band and not a knot,
+  // the feed stays at what the cycles' gain allows.
+  const float gain = rise_watch_.wood_gain_a_per_rpm();
+  hard_wood_ceiling_rpm_ = load_.backing_off && gain > (1.0F + 2.0F * s.margin) * s.kj_a_per_rpm
+                               ? s.setpoint_a / gain
+                               : 0.0F;
 }
 
 [[gnu::always_inline]] inline float SpeedLoop::cut_feed_rpm() {
@@ -253,6 +275,11 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
     return control::min(load_.feed_rpm, control::max(knot_ceiling_rpm_, floor_rpm));
   }
   knot_ceiling_rpm_ = 0.0F;
+  if (hard_wood_ceiling_rpm_ > 0.0F && load_.backing_off && cycle_.state() == CycleState::cut) {
+    // It holds the feed from rising; the braking stays the back-off's.
+    return control::min(load_.feed_rpm,
+                        control::max(hard_wood_ceiling_rpm_, drive_.reference_rpm()));
+  }
   return load_.feed_rpm;
 }
 

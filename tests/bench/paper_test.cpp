@@ -52,12 +52,11 @@ double rms_error_outside(const bench::RunResult& r, double from_m, double to_m) 
 }
 
 // Issue 15's figures on the realistic saw: the induction motor, its transducer and the
-// waveform path, the firmware identifying its lags, with the fast back-off. The 1.8x knot
-// at 1.2 m is met at 34 m/min and passes in 0.07 s, about when the back-off has seen it
-// (docs/bench.md): the stator current rises 10.4 A over the limit, and that and the
-// recovery after it are most of the whole log's RMS error. Away from it the loop holds
-// the limit well within 0.05 x the limit; over the whole log the figure is bounded at its
-// measured value.
+// waveform path, the firmware identifying its lags, with the fast back-off and the
+// braking feed-forward. The 1.8x knot at 1.2 m is met at 34 m/min and passes in 0.13 s
+// (docs/bench.md): the stator current rises 7.4 A over the limit, and that and the
+// recovery after it are most of the whole log's RMS error (measured 0.877 A), which still
+// holds within 0.05 x the limit; away from the knot 0.219 A.
 TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
   const auto r = bench::run_scenario(paper(), Controller::self_tuning, true);
   ASSERT_TRUE(r.error.empty()) << r.error;
@@ -69,7 +68,7 @@ TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
   EXPECT_LE(m.throughput_ratio, 1.0);  // at the limit, not through it
   EXPECT_LT(m.overtravel_m, 0.05);     // sawn through, and no further
   EXPECT_LE(rms_error_outside(r, 1.15, 1.6), 0.05 * paper().saw.current_limit_a);
-  EXPECT_LE(m.current_rms_error_a, 1.1);  // measured 0.986 A
+  EXPECT_LE(m.current_rms_error_a, 0.05 * paper().saw.current_limit_a);
   EXPECT_LE(m.kj_rms_rel_error, 0.09);    // measured 0.060
   // The entry's batch K_j, against the plant's gain in the firmware's measure at the
   // operating point (the paper's I - I0 finds 0.41 of it: docs/bench.md).
@@ -118,6 +117,39 @@ TEST(PaperFig6, TheFastBackOffTakesTheKnotsDown) {
   EXPECT_LT(knot_with.metrics.current_peak_a, knot_without.metrics.current_peak_a - 8.0);
 }
 
+TEST(PaperFig6, TheBrakingFeedForwardTakesTheKnotDownSooner) {
+  // The speed PI alone lags the braking ramp by its time constant (docs/firmware.md):
+  // measured 1.018 against 0.877 A RMS, 26.1 against 25.3 A at the peak.
+  const auto& with = run(Controller::self_tuning).metrics;
+  const auto without =
+      bench::run_scenario(paper(), Controller::self_tuning, false, {"SET knot_feed_forward 0"});
+  ASSERT_TRUE(without.error.empty() && without.faults.empty()) << without.error;
+  EXPECT_LT(with.current_rms_error_a, without.metrics.current_rms_error_a - 0.08);
+  EXPECT_LT(with.current_peak_a, without.metrics.current_peak_a - 0.5);
+}
+
+TEST(HardWood, ABandThatOutlastsTheBrakingIsHeldNotReturnedInto) {
+  // The drive brakes at its limit, so the 40 ms loop's estimate is frozen at the wood
+  // before the band, and its back-off would return to the feed that wood allows as its
+  // windows' load falls; the mains cycles still read the band's gain, and the feed stays
+  // at it (docs/firmware.md). On hard-band.json the overcurrent measured 2.48 A s, 5.12
+  // without that hold; the population's log 199 (seed 1, mill spread) tripped without it.
+  const auto band = plant_sim::load_scenario_file(kScenarios + "hard-band.json");
+  ASSERT_TRUE(band.scenario);
+  const auto r = bench::run_scenario(*band.scenario, Controller::self_tuning, false);
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_TRUE(r.faults.empty());
+  EXPECT_TRUE(r.metrics.cut_complete);
+  EXPECT_LT(r.metrics.overcurrent_a_s, 3.5);
+  const auto mill =
+      plant_sim::load_scenario_file(SAW_SOURCE_DIR "/tests/bench/data/mill-log-199.json");
+  ASSERT_TRUE(mill.scenario);
+  const auto log = bench::run_scenario(*mill.scenario, Controller::self_tuning, false);
+  ASSERT_TRUE(log.error.empty()) << log.error;
+  EXPECT_TRUE(log.faults.empty());
+  EXPECT_TRUE(log.metrics.cut_complete);
+}
+
 TEST(PaperFig6, TheBestConstantFeedGainsOnlyByRunningAboveTheLimit) {
   // The largest constant feed that the overcurrent trip lets through (docs/bench.md)
   // runs the big end of the log hot: whatever it gains in time it gains above the limit.
@@ -137,7 +169,7 @@ TEST(PaperFig6, TheBestConstantFeedGainsOnlyByRunningAboveTheLimit) {
 TEST(PaperFig6, ThePaperLiteralModelMisidentifiesKj) {
   // Equations 3 and 6 as printed identify a K_j far off the truth (docs/bench.md), and
   // the loop tuned on it overshoots the limit much more than the corrected one: measured
-  // 1.86 against 0.99 A RMS, 6.3 against 2.0 A s (both with the fast back-off).
+  // 1.86 against 0.88 A RMS, 6.3 against 1.9 A s (both with the fast back-off).
   const auto& literal = run(Controller::paper_literal).metrics;
   const auto& corrected = run(Controller::self_tuning).metrics;
   EXPECT_GT(literal.kj_rms_rel_error, 0.5);

@@ -69,6 +69,21 @@ TEST(IncrementalPid, SwitchInIsBumpless) {
   EXPECT_NEAR(u - entry_speed_rpm, (kPid.p0 + kPid.p1 + kPid.p2) * error_a, 1e-4F);
 }
 
+TEST(IncrementalPid, AFeedForwardShiftMovesTheOutputWithinTheLimitsAndKeepsTheHistory) {
+  Pid shifted(Limits{100.0F, 900.0F, 20.0F, 20.0F});
+  Pid plain(Limits{100.0F, 900.0F, 20.0F, 20.0F});
+  shifted.switch_in(300.0F, 5.0F);
+  plain.switch_in(300.0F, 5.0F);
+  shifted.shift(-150.0F);  // not rate-limited: the feed-forward is not the PID's step
+  EXPECT_EQ(shifted.output(), 150.0F);
+  // The next step's increment is the feedback's alone, as if nothing had moved.
+  EXPECT_FLOAT_EQ(shifted.step(7.0F, kPid) - 150.0F, plain.step(7.0F, kPid) - 300.0F);
+  shifted.shift(-1000.0F);
+  EXPECT_EQ(shifted.output(), 100.0F);
+  shifted.shift(std::numeric_limits<float>::quiet_NaN());
+  EXPECT_EQ(shifted.output(), 100.0F);
+}
+
 TEST(IncrementalPid, NonFiniteInputHoldsTheOutput) {
   Pid pid(Limits{0.0F, 1000.0F});
   pid.switch_in(400.0F, 1.0F);

@@ -1,5 +1,6 @@
 // The 5 ms loop's knot watch: what it ignores (the cycles' alternation, the loop's own
-// overshoot, a cycle short of a derivative, nonsense) and the ceiling it gives a knot.
+// overshoot, a cycle short of a derivative, nonsense), the ceiling it gives a knot, and
+// the gain of the wood it reads from each pair of cycles.
 #include "control/load_rise_watch.hpp"
 
 #include <gtest/gtest.h>
@@ -19,7 +20,7 @@ constexpr double kMargin = 0.1;
 constexpr double kKj = 0.03;  // A/rpm: 597 rpm at the setpoint
 
 RiseWatchInput<double> cycle(double load_a, double speed_rpm) {
-  return {load_a, kCycleS, speed_rpm, kSetpointA, kKj, kLagS, kMargin};
+  return {load_a, kCycleS, speed_rpm, speed_rpm, kSetpointA, kKj, kLagS, kMargin};
 }
 
 TEST(LoadRiseWatch, TheCyclesAlternationAtTheSetpointIsNoKnot) {
@@ -72,10 +73,47 @@ TEST(LoadRiseWatch, ItNeedsThreeCyclesAndStartsAgainOnNonsense) {
   EXPECT_GT(w.step(cycle(40.0, 597.0)), 0.0);
   for (const auto& bad :
        {cycle(nan, 597.0), cycle(40.0, 0.0),
-        RiseWatchInput<double>{40.0, 0.0, 597.0, kSetpointA, kKj, kLagS, kMargin}}) {
+        RiseWatchInput<double>{40.0, 0.0, 597.0, 597.0, kSetpointA, kKj, kLagS, kMargin},
+        RiseWatchInput<double>{40.0, kCycleS, 597.0, 0.0, kSetpointA, kKj, kLagS, kMargin}}) {
     EXPECT_EQ(w.step(bad), 0.0);
+    EXPECT_EQ(w.wood_gain_a_per_rpm(), 0.0);
     EXPECT_EQ(w.step(cycle(40.0, 597.0)), 0.0);  // the history went with it
     EXPECT_EQ(w.step(cycle(40.0, 597.0)), 0.0);
+  }
+}
+
+TEST(LoadRiseWatch, ThePairsGainIsTheWoodsWhileTheCarriageBrakes) {
+  // A first-order load at K = 0.054 A/rpm, the carriage braking at 3 rpm per ms (about
+  // 3 m/s^2): the load the pair's mean speed settles to, over that speed, is K within
+  // the lag of a one-cycle derivative (5 %). Over the speed at the cycle's end it would
+  // read more than 10 % high, and more the slower the carriage.
+  LoadRiseWatch<double> w;
+  EXPECT_EQ(w.wood_gain_a_per_rpm(), 0.0);
+  constexpr double kWoodKj = 0.054;
+  constexpr double kStepS = 0.0005;
+  constexpr int kSteps = 40;  // a 20 ms cycle
+  double load = kWoodKj * 600.0;
+  double speed = 600.0;
+  double last_cycle_rpm = speed;
+  for (int k = 0; k < 10; ++k) {
+    double load_sum = 0.0;
+    double speed_sum = 0.0;
+    for (int i = 0; i < kSteps; ++i) {
+      speed = k < 2 ? 600.0 : speed - 3000.0 * kStepS;
+      load += kStepS / kLagS * (kWoodKj * speed - load);
+      load_sum += load;
+      speed_sum += speed;
+    }
+    const double cycle_rpm = speed_sum / kSteps;
+    w.step({load_sum / kSteps, kCycleS, speed, cycle_rpm, kSetpointA, kWoodKj, kLagS, kMargin});
+    const double pair_rpm = 0.5 * (cycle_rpm + last_cycle_rpm);
+    last_cycle_rpm = cycle_rpm;
+    if (k >= 2) {
+      EXPECT_NEAR(w.wood_gain_a_per_rpm(), kWoodKj, 0.05 * kWoodKj) << k;
+    }
+    if (k >= 4) {
+      EXPECT_GT(w.wood_gain_a_per_rpm() * pair_rpm / speed, 1.1 * kWoodKj) << k;
+    }
   }
 }
 

@@ -1,7 +1,7 @@
 // The carriage drive as the 5 ms loop commands it (firmware/drive_control.hpp): numbers
 // in, numbers out. The backup tracked, the direction engaged only after the interlock's
 // dead time, the entry cap at every tick, the prefilter on planned moves only, a drive
-// released at once, and a bumpless retune.
+// released at once, a bumpless retune, and the braking ramp's feed-forward.
 #include "firmware/drive_control.hpp"
 
 #include <gtest/gtest.h>
@@ -115,6 +115,41 @@ TEST(DriveControl, ARetuneIsBumpless) {
   const DriveCommand after =
       d.step(forward(300.0F), CycleState::cut, 300.0F, 10.0F, stiffer, kLimits);
   EXPECT_NEAR(after.current_a, c.current_a, 1.0F) << "at zero error the output stays";
+}
+
+TEST(DriveControl, ABrakingRampIsFedForwardAsCurrentAndARiseIsNot) {
+  // Two drives see the same speeds; one is asked for the ramp's feed-forward at 500 rpm/s
+  // per amp. Their commands differ by the ramp's slope over that, while it brakes, and
+  // by nothing once the ramp stands or rises: the PI alone brings a carriage back.
+  constexpr float kRpmPerSPerA = 500.0F;
+  DriveControl fed = drive();
+  DriveControl plain = drive();
+  engage_forward(fed);
+  engage_forward(plain);
+  CycleOutputs out = forward(300.0F);
+  out.braking = true;
+  out.braking_m_s2 = 2.94F;  // 3000 rpm/s at 0.98 mm per turn, over the configured 2.5
+  const auto both = [&](float speed_rpm) {
+    CycleOutputs with = out;
+    with.feed_forward_rpm_per_s_per_a = kRpmPerSPerA;
+    const DriveCommand a = fed.step(with, CycleState::cut, speed_rpm, 0.0F, kConfig, kLimits);
+    const DriveCommand b = plain.step(out, CycleState::cut, speed_rpm, 0.0F, kConfig, kLimits);
+    return a.current_a - b.current_a;
+  };
+  for (int i = 0; i < 200; ++i) {
+    EXPECT_NEAR(both(fed.reference_rpm()), 0.0F, 1e-3F) << "rising to 300 rpm";
+  }
+  out.target_rpm = 100.0F;
+  const float slope_rpm_s = -2.94F / kConfig.feed_per_rpm_m_s;
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_NEAR(both(fed.reference_rpm()), slope_rpm_s / kRpmPerSPerA, 0.01F)
+        << "braking, tick " << i;
+  }
+  for (int i = 0; i < 40; ++i) {
+    both(fed.reference_rpm());
+  }
+  ASSERT_FLOAT_EQ(fed.reference_rpm(), 100.0F);
+  EXPECT_NEAR(both(100.0F), 0.0F, 1e-3F) << "the ramp stands: no feed-forward left";
 }
 
 TEST(DriveControl, ReportsThePiAtItsLimit) {

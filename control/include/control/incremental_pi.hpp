@@ -71,6 +71,7 @@ class IncrementalPi {
 
   constexpr void initialise(Scalar output, Scalar error) { law_.switch_in(output, error); }
   constexpr Scalar step(Scalar error) { return law_.step(error, coefficients_); }
+  constexpr void shift(Scalar delta) { law_.shift(delta); }
 
   constexpr Scalar output() const { return law_.output(); }
   constexpr PidStepStatus status() const { return law_.status(); }

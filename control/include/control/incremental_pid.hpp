@@ -84,6 +84,13 @@ class IncrementalPid {
     return output_;
   }
 
+  // A feed-forward's change, added to the output between steps, within the limits; the
+  // error history stays, so the next step's increment is the feedback's alone.
+  constexpr void shift(Scalar delta) {
+    if (in_domain(delta)) {
+      output_ = clamp(output_ + delta, limits_.minimum, limits_.maximum);
+    }
+  }
   constexpr Scalar output() const { return output_; }
   constexpr PidStepStatus status() const { return status_; }
   constexpr bool at_limit() const {

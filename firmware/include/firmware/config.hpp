@@ -35,6 +35,9 @@ struct Config {
   // The fast back-off's prediction answers the speed this many 40 ms samples before the
   // window's mean: the measure and its derivative lag it by about half a sample.
   float backoff_speed_delay = 0.5F;
+  // Through a knot the speed PI gets the braking ramp's slope as armature current at
+  // once (docs/firmware.md). 0: the PI alone.
+  bool knot_feed_forward = true;
   float feed_override_percent = 100.0F;  // operator override, can only lower the feed
   bool monitor_only = false;             // fixed feed, control loop open
   float monitor_feed_m_min = 20.0F;      // the fixed feed of monitor-only mode

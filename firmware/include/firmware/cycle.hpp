@@ -68,6 +68,8 @@ struct CycleInputs {
   float cut_feed_rpm = 0.0F;           // the 40 ms loop's feed (cut, and entry guard)
   bool estimator_ready = false;        // the one-shot start has its estimate
   float cut_braking_m_s2 = 0.0F;       // what the drive can brake in the cut (0: unknown)
+  float knot_rpm_per_s_per_a = 0.0F;   // through a knot: the carriage's acceleration per
+                                       // armature amp, as identified (0: no knot, unknown)
   bool current_gone = false;           // the load current has fallen to no-load in the cut
   bool cutting_current = false;        // the saw is under load (for a take-over)
   Reaction reaction = Reaction::warn;  // the worst latched fault
@@ -80,7 +82,8 @@ struct CycleOutputs {
   float target_rpm = 0.0F;    // signed
   bool braking = false;       // use the braking rate rather than the normal deceleration
   float braking_m_s2 = 0.0F;  // that rate, when above the configured braking_m_s2
-  bool drive_off = false;     // release the directions and the reference at once
+  float feed_forward_rpm_per_s_per_a = 0.0F;  // the reference's slope as current (0: none)
+  bool drive_off = false;                     // release the directions and the reference at once
   bool computer_in_control = true;
   bool cutting = false;          // the blade is in the wood (for the estimator)
   float cut_position_m = -1.0F;  // how far the blade is into the log, estimated

@@ -57,10 +57,13 @@ class DriveControl {
   DriveCommand track_backup(float speed_rpm, float armature_current_a, const Config& c);
   float reference(const CycleOutputs& out, CycleState state, DirectionInterlock::Outputs dirs,
                   const Config& c, const FastLimits& limits);
+  void feed_forward(const CycleOutputs& out, float reference_rpm, const Config& c);
 
   DirectionInterlock interlock_{};
   SpeedRamp ramp_{};
   float filtered_reference_rpm_ = 0.0F;
+  float previous_reference_rpm_ = 0.0F;
+  float feed_forward_a_ = 0.0F;  // in the PI's output now
   control::IncrementalPi<float> speed_pi_;
 };
 
@@ -83,6 +86,8 @@ inline DriveCommand DriveControl::track_backup(float speed_rpm, float armature_c
   ramp_.set(speed_rpm);
   filtered_reference_rpm_ = speed_rpm;
   speed_pi_.initialise(armature_current_a, 0.0F);
+  previous_reference_rpm_ = speed_rpm;
+  feed_forward_a_ = 0.0F;
   interlock_.adopt(speed_rpm, c.standstill_rpm);
   return {};
 }
@@ -135,14 +140,34 @@ inline DriveCommand DriveControl::step(const CycleOutputs& out, CycleState state
   command.forward = dirs.forward;
   command.reverse = dirs.reverse;
   if (dirs.forward || dirs.reverse) {
+    feed_forward(out, filtered_rpm, c);
     command.current_a = speed_pi_.step(filtered_rpm - speed_rpm);
     command.pi_at_limit = speed_pi_.at_limit();
   } else {
     ramp_.set(0.0F);
     filtered_reference_rpm_ = 0.0F;
+    previous_reference_rpm_ = 0.0F;
+    feed_forward_a_ = 0.0F;
     speed_pi_.initialise(0.0F, 0.0F);
   }
   return command;
+}
+
+// The reference's slope as current, where the cycle asks for it: into the PI's output
+// as it changes, so that the PI keeps only the feedback's share. Without it the speed
+// lags a ramp by the PI's time constant, 25 ms of a knot that lasts a hundred.
+inline void DriveControl::feed_forward(const CycleOutputs& out, float reference_rpm,
+                                       const Config& c) {
+  float feed_forward_a = 0.0F;
+  if (out.feed_forward_rpm_per_s_per_a > 0.0F) {
+    const float slope_rpm_s = (reference_rpm - previous_reference_rpm_) / drive_detail::kDt;
+    // Braking only: a return as fast would run into the next knot of a cluster.
+    feed_forward_a = control::clamp(slope_rpm_s / out.feed_forward_rpm_per_s_per_a,
+                                    -c.armature_current_limit_a, 0.0F);
+  }
+  previous_reference_rpm_ = reference_rpm;
+  speed_pi_.shift(feed_forward_a - feed_forward_a_);
+  feed_forward_a_ = feed_forward_a;
 }
 
 }  // namespace firmware

@@ -46,6 +46,7 @@ class FeedControl {
 
   float feed_rpm() const { return feed_rpm_; }
   bool estimate_invalid() const { return estimate_invalid_; }
+  bool backing_off() const { return back_off_.active(); }
   const identification::KjEstimator<float>& estimator() const { return estimator_; }
   const control::PidCoefficients<float>& coefficients() const { return coefficients_; }
 

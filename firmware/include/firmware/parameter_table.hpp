@@ -147,6 +147,7 @@ inline constexpr ParameterInfo kParameters[] = {
     {"backoff_margin", "-", field(&Config::backoff_margin), 0.0F, 1.0F, Takes::effect_now},
     {"backoff_speed_delay", "ticks", field(&Config::backoff_speed_delay), 0.0F, 1.0F,
      Takes::effect_now},
+    {"knot_feed_forward", "0/1", field(&Config::knot_feed_forward), 0.0F, 1.0F, Takes::effect_now},
     {"feed_override_percent", "%", field(&Config::feed_override_percent), 10.0F, 100.0F,
      Takes::effect_now},
     {"monitor_only", "0/1", field(&Config::monitor_only), 0.0F, 1.0F, Takes::effect_now},

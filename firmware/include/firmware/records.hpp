@@ -72,11 +72,13 @@ struct RiseWatchSetting {
 struct LoadOutput {
   float feed_rpm;
   bool estimator_ready;
-  bool current_gone;          // at no-load for a while in the cut: the tail cross-check
-  bool cutting_current;       // the saw is loaded (for a take-over from the backup)
-  std::uint32_t slow_causes;  // faults the 40 ms loop sees present
-  std::uint32_t window;       // the window it answered
-  float cut_braking_m_s2;     // what the drive can brake, as identified (0: not yet)
+  bool current_gone;            // at no-load for a while in the cut: the tail cross-check
+  bool cutting_current;         // the saw is loaded (for a take-over from the backup)
+  bool backing_off;             // the fast back-off has the feed
+  std::uint32_t slow_causes;    // faults the 40 ms loop sees present
+  std::uint32_t window;         // the window it answered
+  float cut_braking_m_s2;       // what the drive can brake, as identified (0: not yet)
+  float drive_rpm_per_s_per_a;  // the carriage's acceleration per armature amp (0: not yet)
   RiseWatchSetting watch;
 };
 

@@ -54,7 +54,8 @@ class SpeedLoop {
   void drive(const CycleOutputs& out, const FastInputs& in);
   void publish(const FastInputs& in, const CycleOutputs& out);
   void meter_mains(float speed_rpm);
-  void watch_for_knots(float cycle_current_a, std::uint32_t samples, float speed_rpm);
+  void watch_for_knots(float cycle_current_a, std::uint32_t samples, float speed_rpm,
+                       float cycle_rpm);
   float cut_feed_rpm();
 
   SpeedIo io_;
@@ -75,6 +76,9 @@ class SpeedLoop {
   control::LoadRiseWatch<float> rise_watch_{};
   float knot_ceiling_rpm_ = 0.0F;           // 0: none
   std::uint32_t ceiling_until_window_ = 0;  // held until the 40 ms loop answers this window
+  float hard_wood_ceiling_rpm_ = 0.0F;      // 0: none
+  float cycle_speed_sum_rpm_ = 0.0F;        // over the mains cycle under way
+  std::uint32_t cycle_ticks_ = 0;
   std::uint32_t window_number_ = 0;
   bool window_saturated_ = false;
 };
