@@ -69,7 +69,7 @@ TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
   EXPECT_LT(m.overtravel_m, 0.05);     // sawn through, and no further
   EXPECT_LE(rms_error_outside(r, 1.15, 1.6), 0.05 * paper().saw.current_limit_a);
   EXPECT_LE(m.current_rms_error_a, 0.05 * paper().saw.current_limit_a);
-  EXPECT_LE(m.kj_rms_rel_error, 0.09);    // measured 0.060
+  EXPECT_LE(m.kj_rms_rel_error, 0.09);  // measured 0.066
   // The entry's batch K_j, against the plant's gain in the firmware's measure at the
   // operating point (the paper's I - I0 finds 0.41 of it: docs/bench.md).
   ASSERT_GT(r.entry_true_kj_a_per_rpm, 0.0);
@@ -96,13 +96,13 @@ TEST(PaperFig6, TheTransducersLinearisedMeasureHoldsToo) {
   EXPECT_GE(r.metrics.throughput_ratio, 0.98);
   ASSERT_GT(r.entry_true_kj_a_per_rpm, 0.0);
   EXPECT_NEAR(r.entry_batch_kj_a_per_rpm / r.entry_true_kj_a_per_rpm, 1.0, 0.10);
-  EXPECT_LE(r.metrics.current_rms_error_a, 1.8);  // measured 1.60 A
+  EXPECT_LE(r.metrics.current_rms_error_a, 1.7);  // measured 1.54 A
 }
 
 TEST(PaperFig6, TheFastBackOffTakesTheKnotsDown) {
   // The same firmware with backoff_margin 0 (docs/firmware.md): on the paper's log the
-  // knot's overcurrent (measured 2.04 against 2.45 A s), and on hard-knot.json the
-  // peak of the 6x knot before the trip stops the cut (68.6 against 84.4 A).
+  // knot's overcurrent (measured 1.94 against 2.45 A s), and on hard-knot.json the
+  // peak of the 6x knot before the trip stops the cut (64.5 against 84.2 A).
   const auto& with = run(Controller::self_tuning);
   const auto without =
       bench::run_scenario(paper(), Controller::self_tuning, false, {"SET backoff_margin 0"});
@@ -235,6 +235,17 @@ TEST_F(SawBench, WritesTheSummaryTheTraceAndThePlot) {
   EXPECT_EQ(s["target"], "host");
   EXPECT_EQ(s["entry_speed_m_min"], 8.0);
   EXPECT_GE(s["throughput_ratio"].get<double>(), 0.95);
+  // The causal floor, and the same floor detecting later: each no better than the last.
+  ASSERT_TRUE(s.contains("floor_rms_error_a") && s.contains("floor_late"));
+  double previous_rms_a = s["floor_rms_error_a"].get<double>();
+  double previous_delay_s = 0.005;
+  ASSERT_EQ(s["floor_late"].size(), 3U);
+  for (const auto& late : s["floor_late"]) {
+    EXPECT_GT(late["detection_delay_s"].get<double>(), previous_delay_s);
+    EXPECT_GT(late["rms_error_a"].get<double>(), previous_rms_a);
+    previous_rms_a = late["rms_error_a"].get<double>();
+    previous_delay_s = late["detection_delay_s"].get<double>();
+  }
   // One trace row per 40 ms tick of the run.
   std::ifstream trace(dir_ / "trace.csv");
   const auto lines = std::count(std::istreambuf_iterator<char>(trace), {}, '\n');

@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "bench/causal_floor.hpp"
 #include "firmware/faults.hpp"
 
 namespace bench {
@@ -164,6 +165,16 @@ nlohmann::json summary_json(const RunResult& r, const plant_sim::Scenario& s, Co
     j["floor_peak_a"] = r.floor.current_peak_a;
     j["floor_overcurrent_a_s"] = r.floor.overcurrent_a_s;
     j["floor_rms_error_a"] = r.floor.current_rms_error_a;
+    nlohmann::json late = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.late_floors.size(); ++i) {
+      const Metrics& f = r.late_floors[i];
+      late.push_back({{"detection_delay_s", kLateFloorDelaysS[i]},
+                      {"rms_error_a", f.current_rms_error_a},
+                      {"peak_a", f.current_peak_a},
+                      {"overcurrent_a_s", f.overcurrent_a_s},
+                      {"throughput_ratio", f.throughput_ratio}});
+    }
+    j["floor_late"] = late;
   }
   j["identified"] = identified_json(r);
   j["faults"] = r.faults;

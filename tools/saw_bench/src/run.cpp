@@ -96,9 +96,10 @@ std::vector<std::string> controller_setup(Controller c, const plant_sim::Scenari
       return {};
     case Controller::fixed_pid:
       // K_j frozen at a mid-range log's: 30 cm, hardness 1, on this saw. Its back-off's
-      // prediction on the present speed: the fixed loop's best (docs/bench.md).
+      // prediction on the present speed, and no braking feed-forward: the fixed loop's
+      // best (docs/bench.md).
       return {"SET fixed_kj_a_per_rpm " + number(s.saw.load_coefficient_a_per_rpm_cm * 30.0),
-              "SET backoff_speed_delay 0"};
+              "SET backoff_speed_delay 0", "SET knot_feed_forward 0"};
     case Controller::constant_feed:
       return {"SET monitor_feed_m_min " + number(constant_feed), "MONITOR ON"};
     case Controller::paper_literal:
@@ -364,9 +365,12 @@ void cut_the_log(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, Ru
   r.true_no_load_current_a = saw.plant().saw().no_load_current_a();
   if (keep_trace) {
     const plant_sim::Sawmill& plant = saw.plant();
-    r.floor = causal_floor(log, plant.scenario().saw, r.limits,
-                           drive_ability(plant.drive().parameters(), plant.moving_mass_kg(),
-                                         r.limits.current_limit_a));
+    const DriveAbility drive =
+        drive_ability(plant.drive().parameters(), plant.moving_mass_kg(), r.limits.current_limit_a);
+    r.floor = causal_floor(log, plant.scenario().saw, r.limits, drive);
+    for (const double delay_s : kLateFloorDelaysS) {
+      r.late_floors.push_back(causal_floor(log, plant.scenario().saw, r.limits, drive, delay_s));
+    }
     r.floor_computed = true;
   }
   r.sim_time_s = saw.plant().truth().time_s - start_s;

@@ -85,6 +85,9 @@ struct RunResult {
   // keeps its trace computes it, a population does not.
   bool floor_computed = false;
   Metrics floor;
+  // The same floor with its detection later, at kLateFloorDelaysS: where a controller
+  // whose measure must wait (a mains cycle, a window, a transducer's response) stands.
+  std::vector<Metrics> late_floors;
   bool stopping_fault = false;  // one of them stops the cut (not a warning)
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
