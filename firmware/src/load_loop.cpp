@@ -59,6 +59,7 @@ void FeedControl::set_limits(const Config& c) {
     // Bumpless: the PID continues from the feed the carriage has now.
     pid_.set_limits(feed_limits(c));
     pid_.switch_in(w.speed_reference_rpm, error);
+    first_rise_ = true;
   }
   // A fixed K_j makes this the non-adaptive loop a mill would otherwise have.
   const float kj = c.fixed_kj_a_per_rpm > 0.0F ? c.fixed_kj_a_per_rpm : estimate;
@@ -70,7 +71,33 @@ void FeedControl::set_limits(const Config& c) {
     pid_.switch_in(feed_rpm_, error);
   } else {
     feed_rpm_ = pid_.step(error, coefficients_);
+    first_rise(s, c, error, estimate);
     back_off(s, c, error, kj_before, estimate);
+  }
+}
+
+// The cut's first rise from the entry feed, on a measure through a transducer slower than
+// a mains cycle (`current_t90_s`): until the load has come up to the setpoint band, the
+// PID may not take the feed past the one the estimate allows. That measure shows the load
+// 60 ms late, so a PID that waits to see the setpoint runs past it (paper-fig6: to
+// 50 m/min of the oracle's 38, and 21.4 A). A measure without that lag (the waveform
+// path's cycles, an ideal transducer) reaches the setpoint sooner without the cap: the
+// estimate at the cut's start is a few percent off, and the cap then holds the feed
+// where the load creeps up to the setpoint only through its own lag.
+[[gnu::always_inline]] inline void FeedControl::first_rise(const LoadSample& s, const Config& c,
+                                                           float error, float kj) {
+  constexpr float kMainsCycleS = 0.02F;
+  if (!first_rise_ || !s.lagging_measure || !(c.current_t90_s > kMainsCycleS)) {
+    return;
+  }
+  if (s.load_current_a > s.setpoint_a * (1.0F - c.backoff_margin) || !(kj > 0.0F)) {
+    first_rise_ = false;
+    return;
+  }
+  const float allowed_rpm = s.setpoint_a / kj;
+  if (feed_rpm_ > allowed_rpm) {
+    pid_.switch_in(allowed_rpm, error);
+    feed_rpm_ = pid_.output();
   }
 }
 
@@ -292,7 +319,8 @@ void LoadLoop::tick() {
                      m.load_a,
                      speed,
                      after_override(m.setpoint_a, config_),
-                     machine_.lags().load_lag_s};
+                     machine_.lags().load_lag_s,
+                     m.measure != identification::LoadMeasure::waveform};
   feed_.step(w, s, config_, ends_.tuner.active());
   machine_.observe(w, m.load_a, speed, config_);
   causes |= supervise(w);

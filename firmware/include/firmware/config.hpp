@@ -23,9 +23,12 @@ struct Config {
   // measures (1 while the board brings no mains cycles). docs/firmware.md says why 2.
   std::uint32_t load_measure = 2;
   float no_load_power_factor = 0.10F;  // pf0, from the saw motor's test report
-  float entry_feed_m_min = 8.0F;       // constant feed while the blade enters; at most 8
-  float entry_length_m = 0.15F;        // how far the blade goes in at entry feed
-  float min_cut_feed_m_min = 3.0F;     // floor while cutting
+  // The saw current transducer's t90, from its datasheet (0.1 s: docs/plant.md). Over a
+  // mains cycle, the cut's first rise on measures 0 and 1 waits for it (load_loop.cpp).
+  float current_t90_s = 0.1F;
+  float entry_feed_m_min = 8.0F;    // constant feed while the blade enters; at most 8
+  float entry_length_m = 0.15F;     // how far the blade goes in at entry feed
+  float min_cut_feed_m_min = 3.0F;  // floor while cutting
   float max_cut_feed_m_min = 80.0F;
   float feed_rise_m_min_per_s = 120.0F;  // recovery rate of the feed (2 m/s^2)
   float feed_fall_m_min_per_s = 150.0F;  // back-off rate, faster (2.5 m/s^2)

@@ -29,6 +29,7 @@ struct LoadSample {
   float speed_rpm;       // the mean tachometer speed over the window
   float setpoint_a;      // the operator's setpoint in that measure, after the override
   float load_lag_s;      // T_j as identified (machine_identifier.hpp)
+  bool lagging_measure;  // through the transducer's response, not the waveform path's cycles
 };
 
 // Identification and control: the K_j estimator (batch start, then forgetting-factor
@@ -55,6 +56,7 @@ class FeedControl {
                 float kj_before, control::SelfTuner<float>& tuner);
   void step_entry(const LoadSample& s, const Config& c, float estimate);
   void back_off(const LoadSample& s, const Config& c, float error, float kj_before, float kj);
+  void first_rise(const LoadSample& s, const Config& c, float error, float kj);
   bool excited_in_wood(const TickWindow& w, const LoadSample& s);
 
   identification::KjEstimator<float> estimator_{};
@@ -62,6 +64,7 @@ class FeedControl {
   control::PidCoefficients<float> coefficients_{0.0F, 0.0F, 0.0F};
   float feed_rpm_ = 0.0F;
   bool estimate_invalid_ = false;  // the last K_j estimate was not a positive number
+  bool first_rise_ = false;        // the cut's load has not yet come up to the setpoint
   control::LoadBackOff<float> back_off_{};
   std::uint32_t entry_windows_in_wood_ = 0;
   float entry_previous_load_a_ = 0.0F;  // the entry guard's last window

@@ -134,6 +134,7 @@ inline constexpr ParameterInfo kParameters[] = {
     {"load_measure", "0-2", field(&Config::load_measure), 0.0F, 2.0F, Takes::effect_now},
     {"no_load_power_factor", "-", field(&Config::no_load_power_factor), 0.01F, 0.5F,
      Takes::effect_now},
+    {"current_t90_s", "s", field(&Config::current_t90_s), 0.0F, 1.0F, Takes::effect_now},
     {"entry_feed_m_min", "m/min", field(&Config::entry_feed_m_min), 1.0F, 8.0F, Takes::effect_now},
     {"entry_length_m", "m", field(&Config::entry_length_m), 0.02F, 1.0F, Takes::effect_now},
     {"min_cut_feed_m_min", "m/min", field(&Config::min_cut_feed_m_min), 0.5F, 40.0F,
