@@ -17,6 +17,9 @@ constexpr float kDt = kLoadPeriod.as_seconds();
 constexpr float kGoneShare = 0.1F;
 constexpr float kSeenShare = 0.25F;
 constexpr std::uint32_t kGoneWindows = 3;
+// A true-RMS converter filters the square of the current: its reading reaches 90 % of a
+// step when 1 - e^(-t/tau) = 0.81, at t90 = 1.66 tau (docs/plant.md).
+constexpr float kT90PerTimeConstant = 1.66F;
 
 }  // namespace
 
@@ -103,7 +106,8 @@ void FeedControl::set_limits(const Config& c) {
 
 // The fast back-off (control/load_back_off.hpp) takes the feed from the PID through a
 // knot, and the PID continues from where it leaves it. Not in monitor-only mode, whose
-// feed is the operator's.
+// feed is the operator's. On a measure through the transducer its prediction looks
+// through the transducer's lag as well as the load's: the two in series, to first order.
 [[gnu::always_inline]] inline void FeedControl::back_off(const LoadSample& s, const Config& c,
                                                          float error, float kj_before, float kj) {
   if (s.previous != CycleState::cut) {
@@ -112,12 +116,13 @@ void FeedControl::set_limits(const Config& c) {
   if (!(c.backoff_margin > 0.0F)) {
     return;
   }
-  const control::BackOffDecision<float> d =
-      back_off_.step({s.load_current_a, s.setpoint_a, s.speed_rpm, kj_before, kj, s.load_lag_s, kDt,
-                      c.backoff_margin,
-                      estimator_.health().status == identification::EstimatorStatus::ok ||
-                          estimator_.health().status == identification::EstimatorStatus::clamped,
-                      c.backoff_speed_delay});
+  const float lag_s =
+      s.load_lag_s + (s.lagging_measure ? c.current_t90_s / kT90PerTimeConstant : 0.0F);
+  const control::BackOffDecision<float> d = back_off_.step(
+      {s.load_current_a, s.setpoint_a, s.speed_rpm, kj_before, kj, lag_s, kDt, c.backoff_margin,
+       estimator_.health().status == identification::EstimatorStatus::ok ||
+           estimator_.health().status == identification::EstimatorStatus::clamped,
+       c.backoff_speed_delay});
   if (d.engaged || (d.ceiling_rpm > 0.0F && d.ceiling_rpm < feed_rpm_)) {
     pid_.switch_in(d.engaged ? d.feed_rpm : d.ceiling_rpm, error);
     feed_rpm_ = pid_.output();

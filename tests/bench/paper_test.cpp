@@ -88,7 +88,7 @@ TEST(PaperFig6, SelfTuningMeetsTheThresholds) {
 
 TEST(PaperFig6, TheTransducersLinearisedMeasureHoldsToo) {
   // load_measure 1: the true-RMS transducer, linearised with the nominal no-load power
-  // factor (docs/bench.md: batch -0.7 %, throughput 0.991, RMS error 1.40 A, all but
+  // factor (docs/bench.md: batch -0.7 %, throughput 0.991, RMS error 1.27 A, all but
   // 0.22 A of it the knot, which this path meets through the transducer's lag). Away from
   // the knot the cut's first rise waits for the transducer: 0.218 A, 0.785 A with
   // current_t90_s 0, where the PID ran the carriage to 50 m/min of the oracle's 38.
@@ -99,7 +99,8 @@ TEST(PaperFig6, TheTransducersLinearisedMeasureHoldsToo) {
   EXPECT_GE(r.metrics.throughput_ratio, 0.98);
   ASSERT_GT(r.entry_true_kj_a_per_rpm, 0.0);
   EXPECT_NEAR(r.entry_batch_kj_a_per_rpm / r.entry_true_kj_a_per_rpm, 1.0, 0.10);
-  EXPECT_LE(r.metrics.current_rms_error_a, 1.5);
+  EXPECT_LE(r.metrics.current_rms_error_a, 1.35);  // 1.40 without the transducer's lag
+                                                   // in the back-off's prediction
   EXPECT_LE(rms_error_outside(r, 1.15, 1.6), 0.4);
 }
 
