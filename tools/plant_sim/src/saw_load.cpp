@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "plant_sim/monotone_root.hpp"
+
 namespace plant_sim {
 
 SawMotorRating rating_of(const SawSpec& s) {
@@ -45,16 +47,11 @@ SawMotorCircuit fitted(const SawMotorRating& r) {
   return last_circuit;
 }
 
-// The cutting power that loads the motor to this stator current, by bisection: the
-// current rises with the power on the stable side of the torque curve.
+// The cutting power that loads the motor to this stator current: the current rises with
+// the power on the stable side of the torque curve.
 double power_for_current_w(const SawMotor& m, double stator_a, double high_w) {
-  double low = 0.0;
-  double high = high_w;
-  for (int i = 0; i < 50; ++i) {
-    const double mid = 0.5 * (low + high);
-    (m.steady(mid).stator_current_a > stator_a ? high : low) = mid;
-  }
-  return 0.5 * (low + high);
+  return solve_monotone([&m](double w) { return m.steady(w).stator_current_a; }, stator_a, 0.0,
+                        high_w, true);
 }
 
 }  // namespace

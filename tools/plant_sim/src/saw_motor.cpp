@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "plant_sim/monotone_root.hpp"
+
 namespace plant_sim {
 namespace {
 
@@ -27,19 +29,13 @@ double norm(Cx a) {
   return a.re * a.re + a.im * a.im;
 }
 
-// Bisection of a function monotone on [low, high] for f(x) = target.
-template <typename F>
-double bisect(const F& f, double target, double low, double high, bool increasing) {
-  for (int i = 0; i < 50; ++i) {
-    const double mid = 0.5 * (low + high);
-    const bool above = f(mid) > target;
-    if (above == increasing) {
-      high = mid;
-    } else {
-      low = mid;
-    }
-  }
-  return 0.5 * (low + high);
+// The rotor resistance at which this slip gives the most torque. The air-gap power is
+// |I2|^2 r2/s behind the stator's Thevenin impedance Z, so it peaks where r2/s equals
+// |Z + j x2|: above it the torque falls as r2 grows, and that is the branch on which a
+// rated slip below the breakdown slip lies.
+double peak_torque_r2_ohm(const SawMotorCircuit& c, double slip) {
+  const Cx thevenin = inverse(inverse({c.r1_ohm, c.x1_ohm}) + Cx{1.0 / c.rc_ohm, -1.0 / c.xm_ohm});
+  return slip * std::sqrt(norm(thevenin + Cx{0.0, c.x2_ohm}));
 }
 
 // The slip at which the motor carries its idling losses and this cutting power, on the
@@ -50,7 +46,7 @@ double slip_for_load(const SawMotorCircuit& c, double cutting_power_w, double s_
     const double speed = (1.0 - s) * c.synchronous_rad_s;
     return operating_point(c, s).torque_nm - idle_torque_nm(c, speed) - cutting_power_w / speed;
   };
-  return bisect(gap, 0.0, 0.0, s_max, true);
+  return solve_monotone(gap, 0.0, 0.0, s_max, true);
 }
 
 double idle_slip(const SawMotorCircuit& c) {
@@ -115,31 +111,32 @@ bool fit_saw_motor(const SawMotorRating& r, SawMotorCircuit& c) {
   }
   // Rotor resistance sets the rated slip at the rated torque, magnetising reactance the
   // idle current, leakage the rated current (through the reactive current it adds under
-  // load). Each is a monotone one-dimensional fit; leakage is fitted with the rotor
+  // load). Each is a monotone one-dimensional fit (the rotor resistance's on the stable
+  // side of the torque's peak); leakage is fitted with the rotor
   // resistance refitted at each trial, since at a fixed slip more leakage means less
   // current, but at a fixed torque more.
   const auto fit_r2 = [&](SawMotorCircuit& t) {
-    t.r2_ohm = bisect(
+    t.r2_ohm = solve_monotone(
         [&](double r2) {
           SawMotorCircuit u = t;
           u.r2_ohm = r2;
           return operating_point(u, s_rated).torque_nm;
         },
-        rated_torque_nm, 1e-3, 5.0, false);
+        rated_torque_nm, peak_torque_r2_ohm(t, s_rated), 5.0, false);
   };
   // Leakage is searched over what motors have, 0.01 to 0.25 per unit each: beyond it the
   // rotor resistance can no longer make the rated torque at the rated slip, and the
   // current stops rising with the leakage.
   const double base_ohm = c.phase_voltage_v / r.rated_current_a;
   for (int pass = 0; pass < 12; ++pass) {
-    c.xm_ohm = bisect(
+    c.xm_ohm = solve_monotone(
         [&](double xm) {
           SawMotorCircuit t = c;
           t.xm_ohm = xm;
           return operating_point(t, idle_slip(t)).stator_current_a;
         },
         r.no_load_current_a, 1.0, 500.0, false);
-    c.x1_ohm = c.x2_ohm = bisect(
+    c.x1_ohm = c.x2_ohm = solve_monotone(
         [&](double x) {
           SawMotorCircuit t = c;
           t.x1_ohm = t.x2_ohm = x;
@@ -208,7 +205,7 @@ double SawMotor::steady_slip(double cutting_power_w) const {
     const double speed = (1.0 - s) * circuit_.synchronous_rad_s;
     return at_slip(s).torque_nm - idle_torque_nm(circuit_, speed) - cutting_power_w / speed;
   };
-  return bisect(gap, 0.0, 0.0, breakdown_slip_, true);
+  return solve_monotone(gap, 0.0, 0.0, breakdown_slip_, true);
 }
 
 double SawMotor::torque_slope_nm_s(double cutting_power_w) const {

@@ -46,7 +46,10 @@ inline double gaussian_fast(std::uint64_t seed, NoiseChannel channel, std::uint6
       mix64(seed ^ mix64(static_cast<std::uint64_t>(channel) << 56U ^ sample));
   double sum = 0.0;
   for (unsigned shift = 0; shift < 64U; shift += 16U) {
-    sum += static_cast<double>((bits >> shift) & 0xFFFFU) * (1.0 / 65536.0);
+    // Through a 32-bit integer: the same value, without the unsigned 64-bit conversion's
+    // branches.
+    sum += static_cast<double>(static_cast<std::int32_t>((bits >> shift) & 0xFFFFU)) *
+           (1.0 / 65536.0);
   }
   return (sum - 2.0) * std::numbers::sqrt3;  // each uniform's variance is 1/12
 }
