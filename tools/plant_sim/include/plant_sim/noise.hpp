@@ -30,7 +30,9 @@ inline double gaussian(std::uint64_t seed, NoiseChannel channel, std::uint64_t s
   const std::uint64_t base =
       mix64(seed ^ mix64(static_cast<std::uint64_t>(channel) << 56U ^ sample));
   const auto uniform = [](std::uint64_t bits) {
-    return (static_cast<double>(bits >> 11U) + 0.5) * 0x1.0p-53;  // in (0, 1)
+    // Through a signed integer (53 bits fit): the same value, in one conversion.
+    return (static_cast<double>(static_cast<std::int64_t>(bits >> 11U)) + 0.5) *
+           0x1.0p-53;  // in (0, 1)
   };
   const double u1 = uniform(base);
   const double u2 = uniform(mix64(base));
@@ -44,13 +46,14 @@ inline double gaussian(std::uint64_t seed, NoiseChannel channel, std::uint64_t s
 inline double gaussian_fast(std::uint64_t seed, NoiseChannel channel, std::uint64_t sample) {
   const std::uint64_t bits =
       mix64(seed ^ mix64(static_cast<std::uint64_t>(channel) << 56U ^ sample));
-  double sum = 0.0;
-  for (unsigned shift = 0; shift < 64U; shift += 16U) {
-    // Through a 32-bit integer: the same value, without the unsigned 64-bit conversion's
-    // branches.
-    sum += static_cast<double>(static_cast<std::int32_t>((bits >> shift) & 0xFFFFU)) *
-           (1.0 / 65536.0);
-  }
+  // The four 16-bit uniforms summed as integers: the same sum as in doubles, exactly
+  // (each is a multiple of 2^-16 far inside the 53-bit mantissa), without a chain of four
+  // floating-point additions.
+  const std::uint32_t counts = static_cast<std::uint32_t>(bits & 0xFFFFU) +
+                               static_cast<std::uint32_t>((bits >> 16U) & 0xFFFFU) +
+                               static_cast<std::uint32_t>((bits >> 32U) & 0xFFFFU) +
+                               static_cast<std::uint32_t>(bits >> 48U);
+  const double sum = static_cast<double>(static_cast<std::int32_t>(counts)) * (1.0 / 65536.0);
   return (sum - 2.0) * std::numbers::sqrt3;  // each uniform's variance is 1/12
 }
 
