@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "plant_sim/scenario.hpp"
 
@@ -106,6 +107,18 @@ TEST(Population, RunsEveryLogThroughEveryControllerTheSameOnAnyThreadCount) {
     EXPECT_EQ(one.runs[i].result.metrics.cut_time_s, two.runs[i].result.metrics.cut_time_s);
     EXPECT_EQ(one.runs[i].result.metrics.current_rms_error_a,
               two.runs[i].result.metrics.current_rms_error_a);
+    // Every run has its log's causal floor, and a log's is the same for both controllers:
+    // it depends on the log, the machine and the limits, not on who cuts.
+    ASSERT_TRUE(one.runs[i].result.floor_computed);
+    EXPECT_TRUE(one.runs[i].result.late_floors.empty());  // those come with a trace
+    const bench::Metrics& floor = one.runs[i].result.floor;
+    const bench::Metrics& first = one.runs[i - i % 2].result.floor;
+    EXPECT_EQ(floor.overcurrent_a_s, first.overcurrent_a_s);
+    EXPECT_EQ(floor.current_peak_a, first.current_peak_a);
+    EXPECT_GT(floor.throughput_ratio, 0.9);
+    // It may pass the oracle by a little: through the load's lag it runs over the limit
+    // for a moment where the oracle holds to it.
+    EXPECT_LT(floor.throughput_ratio, 1.01);
   }
   const auto j = bench::population_json(two, 3);
   EXPECT_EQ(j["logs"], 4);
@@ -117,7 +130,20 @@ TEST(Population, RunsEveryLogThroughEveryControllerTheSameOnAnyThreadCount) {
         EXPECT_TRUE(m[metric][stat].is_number()) << c << " " << metric << " " << stat;
       }
     }
+    const auto& f = j["controllers"][c]["floor"];
+    for (const char* metric :
+         {"floor_throughput_ratio", "floor_peak_a", "floor_overcurrent_a_s", "floor_rms_error_a"}) {
+      EXPECT_TRUE(f[metric]["mean"].is_number()) << c << " " << metric;
+      EXPECT_TRUE(f[metric]["p95"].is_number()) << c << " " << metric;
+    }
   }
+  std::ostringstream csv;
+  bench::write_population_csv(two, csv);
+  const std::string header = csv.str().substr(0, csv.str().find('\n'));
+  EXPECT_NE(header.find(",floor_throughput_ratio,floor_peak_a,floor_overcurrent_a_s,"
+                        "floor_rms_error_a,"),
+            std::string::npos)
+      << header;
   // The fixed PID trips on two of these four knotty logs on the induction motor; the
   // adaptive loop cuts them all.
   EXPECT_GT(j["controllers"]["self-tuning"]["metrics"]["throughput_ratio"]["mean"].get<double>(),

@@ -111,6 +111,14 @@ void print_population(const bench::Options& o, const bench::PopulationResult& p,
               << mj["current_rms_error_a"]["mean"].get<double>() << std::setw(12)
               << cj["failures"].size() << '\n';
   }
+  // The causal floor on the same logs, under the first controller's limits.
+  const auto& fj = j["controllers"][bench::name(o.controllers.front())]["floor"];
+  std::cout << std::left << std::setw(15) << "causal floor" << std::right << std::setw(12)
+            << fj["floor_throughput_ratio"]["mean"].get<double>() << std::setw(12)
+            << fj["floor_throughput_ratio"]["p5"].get<double>() << std::setw(12)
+            << fj["floor_throughput_ratio"]["worst"].get<double>() << std::setw(12)
+            << fj["floor_overcurrent_a_s"]["p95"].get<double>() << std::setw(12)
+            << fj["floor_rms_error_a"]["mean"].get<double>() << std::setw(12) << "-" << '\n';
 }
 
 int run_population(const bench::Options& o) {

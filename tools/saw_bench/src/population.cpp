@@ -32,6 +32,14 @@ constexpr MetricField kMetricFields[] = {
     {"overtravel_m", &Metrics::overtravel_m, false},
 };
 
+// The causal floor's figures (RunResult::floor), beside the run's own.
+constexpr MetricField kFloorFields[] = {
+    {"floor_throughput_ratio", &Metrics::throughput_ratio, true},
+    {"floor_peak_a", &Metrics::current_peak_a, false},
+    {"floor_overcurrent_a_s", &Metrics::overcurrent_a_s, false},
+    {"floor_rms_error_a", &Metrics::current_rms_error_a, false},
+};
+
 double percentile(const std::vector<double>& sorted, double p) {
   const double at = p * static_cast<double>(sorted.size() - 1);
   const auto below = static_cast<std::size_t>(std::floor(at));
@@ -216,6 +224,27 @@ nlohmann::json identified_errors(const PopulationResult& p, std::size_t c, std::
   return j;
 }
 
+// The distribution of each field over controller c's runs, of the Metrics that `of`
+// picks from each run (none: the run is left out).
+template <std::size_t N, typename Of>
+nlohmann::json distributions(const PopulationResult& p, std::size_t c,
+                             const MetricField (&fields)[N], const Of& of) {
+  const std::size_t per_log = p.controllers.size();
+  nlohmann::json j = nlohmann::json::object();
+  for (const MetricField& f : fields) {
+    std::vector<double> values;
+    for (std::size_t i = c; i < p.runs.size(); i += per_log) {
+      if (const Metrics* m = of(p.runs[i].result)) {
+        values.push_back(m->*f.field);
+      }
+    }
+    const Distribution d = distribution(values, f.higher_is_better);
+    j[f.name] = {
+        {"mean", d.mean}, {"p5", d.p5}, {"p50", d.p50}, {"p95", d.p95}, {"worst", d.worst}};
+  }
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json population_json(const PopulationResult& p, std::uint64_t seed) {
@@ -231,15 +260,11 @@ nlohmann::json population_json(const PopulationResult& p, std::uint64_t seed) {
   const std::size_t per_log = p.controllers.size();
   for (std::size_t c = 0; c < per_log; ++c) {
     nlohmann::json& cj = j["controllers"][name(p.controllers[c])];
-    for (const MetricField& f : kMetricFields) {
-      std::vector<double> values;
-      for (std::size_t i = c; i < p.runs.size(); i += per_log) {
-        values.push_back(p.runs[i].result.metrics.*f.field);
-      }
-      const Distribution d = distribution(values, f.higher_is_better);
-      cj["metrics"][f.name] = {
-          {"mean", d.mean}, {"p5", d.p5}, {"p50", d.p50}, {"p95", d.p95}, {"worst", d.worst}};
-    }
+    cj["metrics"] =
+        distributions(p, c, kMetricFields, [](const RunResult& r) { return &r.metrics; });
+    cj["floor"] = distributions(p, c, kFloorFields, [](const RunResult& r) {
+      return r.floor_computed ? &r.floor : nullptr;
+    });
     nlohmann::json failures = nlohmann::json::array();
     int faulted = 0;
     for (std::size_t i = c; i < p.runs.size(); i += per_log) {
@@ -266,6 +291,9 @@ void write_population_csv(const PopulationResult& p, std::ostream& out) {
   for (const MetricField& f : kMetricFields) {
     out << ',' << f.name;
   }
+  for (const MetricField& f : kFloorFields) {
+    out << ',' << f.name;
+  }
   out << ",constant_feed_m_min,constant_feed_trials,faults,failure\n";
   for (const PopulationRun& r : p.runs) {
     const plant_sim::LogSpec& log = p.logs[static_cast<std::size_t>(r.log_index)].log;
@@ -275,6 +303,12 @@ void write_population_csv(const PopulationResult& p, std::ostream& out) {
         << p.logs[static_cast<std::size_t>(r.log_index)].sensors.current_noise_a;
     for (const MetricField& f : kMetricFields) {
       out << ',' << r.result.metrics.*f.field;
+    }
+    for (const MetricField& f : kFloorFields) {
+      out << ',';
+      if (r.result.floor_computed) {
+        out << r.result.floor.*f.field;
+      }
     }
     out << ',';
     if (r.controller == Controller::constant_feed) {

@@ -329,6 +329,28 @@ void record_step(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, Ru
       {t.time_s, t.cut_position_m, t.load_current_a, t.feed_m_min / 60.0, true_kj, kj_estimate});
 }
 
+// The causal floor on this log and machine, for every run (a population's too): its
+// detection after one 5 ms sample, and with a trace also at kLateFloorDelaysS, with the
+// drive's acceleration and with the firmware's.
+void add_floors(const plant_sim::Sawmill& plant, const plant_sim::LogProfile& log, bool late_too,
+                RunResult& r) {
+  const DriveAbility drive =
+      drive_ability(plant.drive().parameters(), plant.moving_mass_kg(), r.limits.current_limit_a);
+  r.floor = causal_floor(log, plant.scenario().saw, r.limits, drive);
+  r.floor_computed = true;
+  if (!late_too) {
+    return;
+  }
+  for (const double delay_s : kLateFloorDelaysS) {
+    r.late_floors.push_back(causal_floor(log, plant.scenario().saw, r.limits, drive, delay_s));
+  }
+  r.operator_acceleration_m_s2 = std::min(r.operator_acceleration_m_s2, drive.acceleration_m_s2);
+  const DriveAbility kept{r.operator_acceleration_m_s2, drive.braking_m_s2};
+  for (const double delay_s : kLateFloorDelaysS) {
+    r.operator_floors.push_back(causal_floor(log, plant.scenario().saw, r.limits, kept, delay_s));
+  }
+}
+
 // From START to the return after the tail stop, within a generous budget.
 void cut_the_log(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, RunResult& r) {
   std::vector<Sample> samples;
@@ -365,21 +387,7 @@ void cut_the_log(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, Ru
   }
   r.metrics = compute_metrics(samples, log, r.limits);
   r.true_no_load_current_a = saw.plant().saw().no_load_current_a();
-  if (keep_trace) {
-    const plant_sim::Sawmill& plant = saw.plant();
-    const DriveAbility drive =
-        drive_ability(plant.drive().parameters(), plant.moving_mass_kg(), r.limits.current_limit_a);
-    r.floor = causal_floor(log, plant.scenario().saw, r.limits, drive);
-    for (const double delay_s : kLateFloorDelaysS) {
-      r.late_floors.push_back(causal_floor(log, plant.scenario().saw, r.limits, drive, delay_s));
-    }
-    r.operator_acceleration_m_s2 = std::min(r.operator_acceleration_m_s2, drive.acceleration_m_s2);
-    const DriveAbility kept{r.operator_acceleration_m_s2, drive.braking_m_s2};
-    for (const double delay_s : kLateFloorDelaysS) {
-      r.operator_floors.push_back(causal_floor(log, plant.scenario().saw, r.limits, kept, delay_s));
-    }
-    r.floor_computed = true;
-  }
+  add_floors(saw.plant(), log, keep_trace, r);
   r.sim_time_s = saw.plant().truth().time_s - start_s;
 }
 

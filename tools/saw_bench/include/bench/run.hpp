@@ -81,8 +81,8 @@ struct RunResult {
   // firmware's measure at the operating point (the current limit) where it was taken.
   double entry_batch_kj_a_per_rpm = 0.0;
   double entry_true_kj_a_per_rpm = 0.0;
-  // The causal floor's run on this log and machine (causal_floor.hpp); only a run that
-  // keeps its trace computes it, a population does not.
+  // The causal floor's run on this log and machine (causal_floor.hpp), for every run
+  // that got through its set-up; the late floors only for a run that keeps its trace.
   bool floor_computed = false;
   Metrics floor;
   // The same floor with its detection later, at kLateFloorDelaysS: where a controller
