@@ -15,3 +15,5 @@ saw_add_test(bench_reliability_test SOURCES reliability_test.cpp LIBS bench_core
 # The constant-feed comparator: the feed search, its first guess, the search on the bench.
 saw_add_test(bench_constant_feed_test SOURCES constant_feed_test.cpp LIBS bench_core)
 saw_add_test(bench_causal_floor_test SOURCES causal_floor_test.cpp LIBS bench_core)
+saw_add_test(bench_log_features_test SOURCES log_features_test.cpp LIBS bench_core)
+saw_add_test(bench_scenarios_test SOURCES scenarios_test.cpp LIBS bench_core)

@@ -24,9 +24,11 @@ TEST(RandomLog, IsAPureFunctionOfSeedAndIndex) {
   EXPECT_NE(bench::random_log(8, 12, saw).log.length_m, a.log.length_m);
 }
 
+// The scattered knots and the rest; log_features_test has the profiles and whorls.
 TEST(RandomLog, StaysInTheIssuesRangesAndCoversThem) {
   const auto saw = saw::test::paper_scenario();
-  const bench::PopulationRanges r;
+  bench::PopulationRanges r;
+  r.features = false;
   bool small_first = false;
   bool large_first = false;
   bool no_knots = false;
@@ -34,7 +36,7 @@ TEST(RandomLog, StaysInTheIssuesRangesAndCoversThem) {
   double lowest_hardness = 10.0;
   double highest_hardness = 0.0;
   for (int i = 0; i < 2000; ++i) {
-    const auto s = bench::random_log(1, i, saw);
+    const auto s = bench::random_log(1, i, saw, r);
     const auto& log = s.log;
     ASSERT_GE(log.length_m, r.length_m[0]);
     ASSERT_LE(log.length_m, r.length_m[1]);
@@ -156,12 +158,17 @@ TEST(Population, RunsEveryLogThroughEveryControllerTheSameOnAnyThreadCount) {
 namespace {
 
 // The issue's comparison on a smaller sample (docs/bench.md has the 1000-log figures):
-// adapting K_j wins on throughput, and on the overcurrent tail by far.
+// adapting K_j wins on throughput, and on the overcurrent tail by far. On logs with
+// scattered knots only, self-tuning cuts every one.
 TEST(Population, SelfTuningBeatsTheFixedPidOnRandomLogs) {
   const auto saw = saw::test::paper_scenario();
-  const auto p = bench::run_population(
-      100, 1, {bench::Controller::self_tuning, bench::Controller::fixed_pid}, 2, saw);
+  bench::PopulationRanges knots_only;
+  knots_only.features = false;
+  const auto p =
+      bench::run_population(100, 1, {bench::Controller::self_tuning, bench::Controller::fixed_pid},
+                            2, saw, {}, bench::Spread::none, knots_only);
   const auto j = bench::population_json(p, 1);
+  EXPECT_EQ(j["log_kinds"], "knots");
   const auto& self = j["controllers"]["self-tuning"];
   const auto& fixed = j["controllers"]["fixed-pid"];
   EXPECT_GT(self["metrics"]["throughput_ratio"]["mean"].get<double>(),
@@ -170,6 +177,26 @@ TEST(Population, SelfTuningBeatsTheFixedPidOnRandomLogs) {
             fixed["metrics"]["overcurrent_a_s"]["p95"].get<double>());
   EXPECT_EQ(self["failures"].size(), 0U) << self["failures"].dump();
   EXPECT_GT(self["metrics"]["throughput_ratio"]["p5"].get<double>(), 0.95);
+}
+
+// On the logs as mills see them (soft stretches, hard bands, whorls) both controllers
+// trip where the hardness rises fast from a soft stretch cut at full feed; self-tuning
+// still leads, and trips less often.
+TEST(Population, SelfTuningLeadsOnLogsWithHardnessProfiles) {
+  const auto saw = saw::test::paper_scenario();
+  const auto p = bench::run_population(
+      100, 1, {bench::Controller::self_tuning, bench::Controller::fixed_pid}, 2, saw);
+  const auto j = bench::population_json(p, 1);
+  EXPECT_EQ(j["log_kinds"], "mill");
+  const auto& self = j["controllers"]["self-tuning"];
+  const auto& fixed = j["controllers"]["fixed-pid"];
+  EXPECT_GT(self["metrics"]["throughput_ratio"]["mean"].get<double>(),
+            fixed["metrics"]["throughput_ratio"]["mean"].get<double>());
+  EXPECT_LT(self["metrics"]["overcurrent_a_s"]["p95"].get<double>(),
+            fixed["metrics"]["overcurrent_a_s"]["p95"].get<double>());
+  EXPECT_LT(self["failures"].size(), fixed["failures"].size());
+  // The causal floor cuts each of them at 0.9 of the oracle or better.
+  EXPECT_GT(self["floor"]["floor_throughput_ratio"]["worst"].get<double>(), 0.9);
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ bool parse_controllers(const std::string& text, std::vector<Controller>& out, st
 bool takes_value(const std::string& a) {
   return a == "--scenario" || a == "--controller" || a == "--out" || a == "--target" ||
          a == "--set" || a == "--population" || a == "--seed" || a == "--threads" ||
-         a == "--image" || a == "--icount-shift" || a == "--spread";
+         a == "--image" || a == "--icount-shift" || a == "--spread" || a == "--logs";
 }
 
 // What the options said that Options does not keep but the checks after them need.
@@ -60,6 +60,7 @@ struct Given {
   std::string controllers;  // parsed only once every option is in
   bool have_seed = false;
   bool have_spread = false;
+  bool have_logs = false;
 };
 
 // Why option `a` refuses value `v`, if it does.
@@ -100,6 +101,12 @@ std::optional<std::string> take_value(const std::string& a, const std::string& v
     }
     o.spread = v == "mill" ? Spread::mill : Spread::none;
     given.have_spread = true;
+  } else if (a == "--logs") {
+    if (v != "knots" && v != "mill") {
+      return "--logs wants knots or mill, got '" + v + "'";
+    }
+    o.log_features = v == "mill";
+    given.have_logs = true;
   } else if (a == "--seed") {
     if (!parse_unsigned(v, o.seed)) {
       return "--seed wants a non-negative whole number, got '" + v + "'";
@@ -148,6 +155,9 @@ std::optional<std::string> check_together(Options& o, const Given& given) {
     if (given.have_spread) {
       return "--spread is for --population; a scenario describes its own machine";
     }
+    if (given.have_logs) {
+      return "--logs is for --population; a scenario describes its own log";
+    }
   }
   if (o.target != "qemu" && !o.image.empty()) {
     return "--image is for --target qemu";
@@ -161,9 +171,12 @@ const char* usage_text() {
   return "usage: saw-bench --scenario FILE.json --controller C --out DIR [--target host|qemu]\n"
          "                 [--image PIL.elf] [--icount-shift N] [--no-plot] [--set name=value]...\n"
          "       saw-bench --population N --seed S --controller C[,C...]|all --out DIR\n"
-         "                 [--threads T] [--spread none|mill] [--set name=value]...\n"
+         "                 [--threads T] [--spread none|mill] [--logs mill|knots]\n"
+         "                 [--set name=value]...\n"
          "  C: self-tuning, fixed-pid, constant-feed, paper-literal\n"
          "  --spread mill draws each run's saw motor, wheels, carriage and sensors too\n"
+         "  --logs knots draws scattered knots only, without the default's hardness profiles\n"
+         "    and whorls\n"
          "  --set sends 'SET name value' over the operator link after the controller's setup\n"
          "  --target qemu runs the mps2-an386 PIL image (default: the cortex-m4 preset's)\n"
          "    under qemu-system-arm in lockstep, -icount shift=N (default 6)\n"

@@ -59,8 +59,12 @@ FalseTripResult run_false_trip_campaign(std::uint64_t periods, std::uint64_t see
   FalseTripResult r;
   constexpr std::int64_t kPeriodUs = 5000;
   constexpr int kBoardsPerLog = 3;
+  // Logs with scattered knots only: a hard band after a soft stretch can overload the saw
+  // for real, which is a true trip and not what this campaign looks for.
+  PopulationRanges knots_only;
+  knots_only.features = false;
   while (r.periods < periods) {
-    const plant_sim::Scenario log = random_log(seed, r.logs, saw_from);
+    const plant_sim::Scenario log = random_log(seed, r.logs, saw_from, knots_only);
     rig::SimulatedSaw saw(log);
     saw.keep_telemetry(false);
     const std::string tag = "log " + std::to_string(r.logs);

@@ -127,8 +127,11 @@ int run_population(const bench::Options& o) {
     std::cerr << "saw-bench: " << paper.error << '\n';
     return kExitRunFailed;
   }
-  const bench::PopulationResult p = bench::run_population(
-      o.population, o.seed, o.controllers, o.threads, *paper.scenario, o.settings, o.spread);
+  bench::PopulationRanges ranges;
+  ranges.features = o.log_features;
+  const bench::PopulationResult p =
+      bench::run_population(o.population, o.seed, o.controllers, o.threads, *paper.scenario,
+                            o.settings, o.spread, ranges);
   const nlohmann::json j = bench::population_json(p, o.seed);
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);

@@ -77,7 +77,8 @@ plant_sim::Scenario random_log(std::uint64_t seed, int index, const plant_sim::S
   for (int i = 0; i < index; ++i) {
     base.next();
   }
-  Random rng(base.next());
+  const std::uint64_t log_seed = base.next();
+  Random rng(log_seed);
   plant_sim::Scenario s;
   s.name = "population-" + std::to_string(seed) + "-" + std::to_string(index);
   s.saw = saw_from.saw;
@@ -108,6 +109,11 @@ plant_sim::Scenario random_log(std::uint64_t seed, int index, const plant_sim::S
   }
   std::sort(log.knots.begin(), log.knots.end(),
             [](const plant_sim::Knot& a, const plant_sim::Knot& b) { return a.at_m < b.at_m; });
+  if (ranges.features) {
+    constexpr std::uint64_t kFeatureStream = 0x6C6F672D66656174ULL;  // "log-feat"
+    draw_log_features(Random(log_seed ^ kFeatureStream).next(), !small_end_first,
+                      ranges.feature_ranges, log);
+  }
   s.sensors.current_noise_a = rng.uniform(ranges.noise_a);
   s.sensors.seed = rng.next() >> 1U;
   s.description = std::string(small_end_first ? "small" : "large") + " end first";
@@ -144,15 +150,17 @@ int PopulationResult::failed_runs() const {
 PopulationResult run_population(int logs, std::uint64_t seed,
                                 const std::vector<Controller>& controllers, int threads,
                                 const plant_sim::Scenario& saw_from,
-                                const std::vector<std::string>& settings, Spread spread) {
+                                const std::vector<std::string>& settings, Spread spread,
+                                const PopulationRanges& ranges) {
   const auto start = std::chrono::steady_clock::now();
   PopulationResult p;
   p.controllers = controllers;
   p.threads = threads;
   p.spread = spread;
+  p.log_features = ranges.features;
   const MachineDraw machine{spread, plant_sim::SawLoad(saw_from.saw).cutting_w_per_a()};
   for (int i = 0; i < logs; ++i) {
-    p.logs.push_back(random_log(seed, i, saw_from, {}, machine));
+    p.logs.push_back(random_log(seed, i, saw_from, ranges, machine));
   }
   const std::size_t per_log = controllers.size();
   p.runs.resize(static_cast<std::size_t>(logs) * per_log);
@@ -251,6 +259,7 @@ nlohmann::json population_json(const PopulationResult& p, std::uint64_t seed) {
   nlohmann::json j;
   j["spread"] = p.spread == Spread::mill ? "mill" : "none";
   j["logs"] = p.logs.size();
+  j["log_kinds"] = p.log_features ? "mill" : "knots";
   j["seed"] = seed;
   j["threads"] = p.threads;
   j["sim_time_s"] = p.sim_time_s;
@@ -287,7 +296,8 @@ nlohmann::json population_json(const PopulationResult& p, std::uint64_t seed) {
 }
 
 void write_population_csv(const PopulationResult& p, std::ostream& out) {
-  out << "log,controller,length_m,entry_diameter_cm,exit_diameter_cm,hardness,knots,noise_a";
+  out << "log,controller,length_m,entry_diameter_cm,exit_diameter_cm,hardness,knots,"
+         "profile_points,noise_a";
   for (const MetricField& f : kMetricFields) {
     out << ',' << f.name;
   }
@@ -299,7 +309,7 @@ void write_population_csv(const PopulationResult& p, std::ostream& out) {
     const plant_sim::LogSpec& log = p.logs[static_cast<std::size_t>(r.log_index)].log;
     out << r.log_index << ',' << name(r.controller) << ',' << log.length_m << ','
         << log.entry_diameter_cm << ',' << log.exit_diameter_cm << ',' << log.hardness << ','
-        << log.knots.size() << ','
+        << log.knots.size() << ',' << log.hardness_profile.size() << ','
         << p.logs[static_cast<std::size_t>(r.log_index)].sensors.current_noise_a;
     for (const MetricField& f : kMetricFields) {
       out << ',' << r.result.metrics.*f.field;

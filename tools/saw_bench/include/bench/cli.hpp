@@ -36,6 +36,9 @@ struct Options {
   int threads = 2;
   // none: the paper's saw for every log; mill: each run draws its machine as well.
   Spread spread = Spread::none;
+  // mill: the logs have hardness profiles and whorls of knots too (bench/log_features.hpp);
+  // knots: scattered knots only, the logs of the populations before them.
+  bool log_features = true;
 };
 
 struct ParsedCommandLine {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/log_features.hpp"
 #include "bench/machine_spread.hpp"
 #include "bench/run.hpp"
 #include "plant_sim/scenario.hpp"
@@ -24,6 +25,10 @@ struct PopulationRanges {
   double knot_factor[2] = {1.3, 2.2};
   double knot_length_m[2] = {0.03, 0.15};
   double noise_a[2] = {0.1, 0.5};
+  // Hardness profiles and whorls (issue 16), from a stream of each log's own: without
+  // them a log is the same as with them in all else.
+  bool features = true;
+  LogFeatureRanges feature_ranges;
 };
 
 // Whether each run draws its own machine too, and the nominal cutting power per ampere.
@@ -65,6 +70,7 @@ struct PopulationResult {
   double sim_time_s = 0.0;
   int threads = 1;
   Spread spread = Spread::none;
+  bool log_features = true;  // PopulationRanges::features
   int failed_runs() const;
 };
 
@@ -73,7 +79,7 @@ PopulationResult run_population(int logs, std::uint64_t seed,
                                 const std::vector<Controller>& controllers, int threads,
                                 const plant_sim::Scenario& saw_from,
                                 const std::vector<std::string>& settings = {},
-                                Spread spread = Spread::none);
+                                Spread spread = Spread::none, const PopulationRanges& ranges = {});
 
 // population.json: the distribution of each metric per controller, the failures, the speed.
 nlohmann::json population_json(const PopulationResult& p, std::uint64_t seed);
