@@ -60,6 +60,13 @@ TEST(BenchCommandLine, APopulationRun) {
   const auto all =
       accepted({"--population", "5", "--seed", "0", "--controller", "all", "--out", "p"});
   EXPECT_EQ(all.controllers.size(), 4U);
+  EXPECT_TRUE(all.log_features);  // the logs as mills see them, unless told otherwise
+  EXPECT_FALSE(accepted({"--population", "5", "--seed", "0", "--controller", "all", "--out", "p",
+                         "--logs", "knots"})
+                   .log_features);
+  EXPECT_TRUE(accepted({"--population", "5", "--seed", "0", "--controller", "all", "--out", "p",
+                        "--logs", "mill"})
+                  .log_features);
 }
 
 TEST(BenchCommandLine, HelpNeedsNothingElse) {
@@ -87,6 +94,12 @@ TEST(BenchCommandLine, RefusesWhatItDoesNotKnow) {
   EXPECT_NE(refused(with({"--set", "control_weight"})).find("name=value"), std::string::npos);
   EXPECT_NE(refused(with({"--set", "=2"})).find("name=value"), std::string::npos);
   EXPECT_NE(refused(with({"--seed", "3"})).find("--seed is for --population"), std::string::npos);
+  EXPECT_NE(refused(with({"--logs", "knots"})).find("--logs is for --population"),
+            std::string::npos);
+  EXPECT_NE(refused({"--population", "3", "--seed", "1", "--controller", "all", "--out", "d",
+                     "--logs", "pine"})
+                .find("--logs wants knots or mill"),
+            std::string::npos);
   EXPECT_NE(refused({"--scenario", "s.json", "--controller", "pid", "--out", "d"})
                 .find("unknown controller 'pid'"),
             std::string::npos);

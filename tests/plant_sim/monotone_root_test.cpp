@@ -21,10 +21,14 @@ struct Counted {
     return f(x);
   }
 };
+template <typename F>
+Counted<F> counted(F f, int* calls) {
+  return Counted<F>{f, calls};
+}
 
 TEST(SolveMonotone, FindsTheRootOfAnIncreasingCurveToTheTolerance) {
   int calls = 0;
-  const auto cube = Counted{[](double x) { return x * x * x + x; }, &calls};
+  const auto cube = counted([](double x) { return x * x * x + x; }, &calls);
   const double x = solve_monotone(cube, 10.0, 0.0, 5.0, true);
   EXPECT_NEAR(x, 2.0, 1e-13);
   EXPECT_LE(calls, 16);  // bisection: 50
@@ -32,7 +36,7 @@ TEST(SolveMonotone, FindsTheRootOfAnIncreasingCurveToTheTolerance) {
 
 TEST(SolveMonotone, FindsTheRootOfADecreasingCurve) {
   int calls = 0;
-  const auto decay = Counted{[](double x) { return std::exp(-x); }, &calls};
+  const auto decay = counted([](double x) { return std::exp(-x); }, &calls);
   const double x = solve_monotone(decay, 0.25, 0.0, 10.0, false);
   EXPECT_NEAR(x, std::log(4.0), 1e-13);
   EXPECT_LE(calls, 16);
@@ -41,7 +45,7 @@ TEST(SolveMonotone, FindsTheRootOfADecreasingCurve) {
 TEST(SolveMonotone, HoldsItsCountOnACurveRegulaFalsiAloneCrawlsOn) {
   // Flat and then steep: plain regula falsi keeps one end for hundreds of steps here.
   int calls = 0;
-  const auto steep = Counted{[](double x) { return std::pow(x, 12.0); }, &calls};
+  const auto steep = counted([](double x) { return std::pow(x, 12.0); }, &calls);
   const double x = solve_monotone(steep, 0.5, 0.0, 1.0, true);
   EXPECT_NEAR(x, std::pow(0.5, 1.0 / 12.0), 1e-13);
   EXPECT_LE(calls, 20);
@@ -58,7 +62,7 @@ TEST(SolveMonotone, GivesTheNearerEndWhenTheBracketHoldsNoRoot) {
 TEST(SolveMonotone, EndsAtAStepByHalving) {
   // A step: no secant helps, and halving ends it at the step.
   int calls = 0;
-  const auto step = Counted{[](double x) { return x < 0.3 ? 0.0 : 1.0; }, &calls};
+  const auto step = counted([](double x) { return x < 0.3 ? 0.0 : 1.0; }, &calls);
   const double x = solve_monotone(step, 0.5, 0.0, 1.0, true);
   EXPECT_NEAR(x, 0.3, 1e-13);
   EXPECT_LT(calls, kMonotoneRootMaxEvaluations);
