@@ -48,6 +48,10 @@ double percentile(const std::vector<double>& sorted, double p) {
   return sorted[below] + f * (sorted[above] - sorted[below]);
 }
 
+nlohmann::json stats_json(const Distribution& d) {
+  return {{"mean", d.mean}, {"p5", d.p5}, {"p50", d.p50}, {"p95", d.p95}, {"worst", d.worst}};
+}
+
 // The constant feeds the search found for controller column c, and what they cost.
 nlohmann::json constant_feed_json(const PopulationResult& p, std::size_t c) {
   std::vector<double> feeds;
@@ -59,12 +63,8 @@ nlohmann::json constant_feed_json(const PopulationResult& p, std::size_t c) {
     trials.push_back(r.search.trials);
     not_found += r.search.found ? 0 : 1;
   }
-  const auto stats = [](const Distribution& d) {
-    return nlohmann::json{
-        {"mean", d.mean}, {"p5", d.p5}, {"p50", d.p50}, {"p95", d.p95}, {"worst", d.worst}};
-  };
-  return {{"feed_m_min", stats(distribution(feeds, true))},
-          {"trials", stats(distribution(trials, false))},
+  return {{"feed_m_min", stats_json(distribution(feeds, true))},
+          {"trials", stats_json(distribution(trials, false))},
           {"no_feed_passed", not_found}};
 }
 
@@ -246,9 +246,7 @@ nlohmann::json distributions(const PopulationResult& p, std::size_t c,
         values.push_back(m->*f.field);
       }
     }
-    const Distribution d = distribution(values, f.higher_is_better);
-    j[f.name] = {
-        {"mean", d.mean}, {"p5", d.p5}, {"p50", d.p50}, {"p95", d.p95}, {"worst", d.worst}};
+    j[f.name] = stats_json(distribution(values, f.higher_is_better));
   }
   return j;
 }
