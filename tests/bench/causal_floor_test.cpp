@@ -71,6 +71,34 @@ TEST(CausalFloor, ALaterDetectionCostsMore) {
   EXPECT_LT(soon.current_rms_error_a, late.current_rms_error_a);
 }
 
+TEST(CausalFloor, TheDrivesTorqueLagCostsAtMostAsMuchAsThatDelay) {
+  // Behind a first-order lag the braking ramp is never further behind than the lag
+  // itself, and is behind from the start: the peak lies between the instant drive's at
+  // the same detection and the instant drive's detecting one lag later.
+  plant_sim::LogSpec spec = uniform_log(4.0, 30.0);
+  spec.knots = {{2.0, 0.06, 1.8}};
+  const plant_sim::LogProfile log(spec, kKappa);
+  constexpr double kLag = 0.0133;
+  const bench::DriveAbility lagging{kDrive.acceleration_m_s2, kDrive.braking_m_s2, kLag};
+  const double d = bench::kFloorDetectionDelayS;
+  const auto instant = bench::causal_floor(log, first_order_saw(), kLimits, kDrive, d);
+  const auto later = bench::causal_floor(log, first_order_saw(), kLimits, kDrive, d + kLag);
+  const auto lagged = bench::causal_floor(log, first_order_saw(), kLimits, lagging, d);
+  ASSERT_TRUE(lagged.cut_complete);
+  EXPECT_GT(lagged.current_peak_a, instant.current_peak_a + 0.1);
+  EXPECT_LT(lagged.current_peak_a, later.current_peak_a);
+  EXPECT_GT(lagged.overcurrent_a_s, instant.overcurrent_a_s);
+  EXPECT_LT(lagged.overcurrent_a_s, later.overcurrent_a_s);
+}
+
+TEST(CausalFloor, WithTheTorqueLagAUniformLogStillHasNoOvercurrent) {
+  const plant_sim::LogProfile log(uniform_log(4.0, 30.0), kKappa);
+  const bench::DriveAbility lagging{kDrive.acceleration_m_s2, kDrive.braking_m_s2, 0.0133};
+  const bench::Metrics m = bench::causal_floor(log, first_order_saw(), kLimits, lagging);
+  ASSERT_TRUE(m.cut_complete);
+  EXPECT_LT(m.overcurrent_a_s, 1e-6);
+}
+
 TEST(DriveAbility, TheCurrentLimitsTorqueOnTheWholeInertia) {
   // The paper's drive: 1.297 N m/A at 82 A on a radius of 9.36 mm, 11.4 kN; the shaft's
   // 0.11 kg m^2 is 1 256 kg at the rails. Friction and feed force brake and hold back.
@@ -85,6 +113,7 @@ TEST(DriveAbility, TheCurrentLimitsTorqueOnTheWholeInertia) {
   const auto cutting = bench::drive_ability(drive, 1500.0, 17.9);
   EXPECT_LT(cutting.acceleration_m_s2, a.acceleration_m_s2);
   EXPECT_GT(cutting.braking_m_s2, a.braking_m_s2);
+  EXPECT_DOUBLE_EQ(a.torque_lag_s, drive.converter.current_loop_lag_s);
 }
 
 }  // namespace

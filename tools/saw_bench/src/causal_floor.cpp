@@ -25,7 +25,8 @@ DriveAbility drive_ability(const plant_sim::DriveParameters& d, double moving_ma
       d.resisting_torque_nm(moving_mass_kg, d.carriage.feed_force_n_per_a * saw_load_a);
   // Shaft acceleration [rad/s^2] times the radius: the carriage's.
   const double per_nm = d.carriage.effective_radius_m() / d.shaft_inertia_kg_m2(moving_mass_kg);
-  return {(torque_nm - drag_nm) * per_nm, (torque_nm + drag_nm) * per_nm};
+  return {(torque_nm - drag_nm) * per_nm, (torque_nm + drag_nm) * per_nm,
+          d.converter.current_loop_lag_s};
 }
 
 Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec& saw,
@@ -39,6 +40,12 @@ Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec&
   const auto delay_steps = static_cast<std::size_t>(std::lround(detection_delay_s / kPlantStepS));
   double x = -kLeadInM;
   double v = limits.entry_speed_m_min / 60.0;
+  // The torque, so the acceleration, follows its command through the current loop's lag:
+  // v + lag dv/dt is the speed the carriage ends at if the command went to zero now.
+  // Moving that at the drive's ability, straight for the target, is the fastest v can go.
+  double ends_at = v;
+  const double follow =
+      drive.torque_lag_s > 0.0 ? -std::expm1(-kPlantStepS / drive.torque_lag_s) : 1.0;
   std::deque<double> seen(delay_steps + 1, x);
   std::vector<Sample> trace;
   const double length = log.length_m();
@@ -46,8 +53,9 @@ Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec&
                                         kPlantStepS);  // a run that stalls
   for (long k = 0; k < budget && x <= length + 0.01; ++k) {
     const double target = oracle_speed_m_s(log, limits, seen.front());
-    v += std::clamp(target - v, -drive.braking_m_s2 * kPlantStepS,
-                    drive.acceleration_m_s2 * kPlantStepS);
+    ends_at += std::clamp(target - ends_at, -drive.braking_m_s2 * kPlantStepS,
+                          drive.acceleration_m_s2 * kPlantStepS);
+    v += (ends_at - v) * follow;
     const double kj = log.kj_a_per_rpm(x);
     load.step(kPlantStepS, kj * v / kFeedPerRpmMS);
     x += v * kPlantStepS;

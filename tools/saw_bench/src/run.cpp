@@ -353,7 +353,7 @@ void add_floors(const plant_sim::Sawmill& plant, const plant_sim::LogProfile& lo
     r.late_floors.push_back(causal_floor(log, plant.scenario().saw, r.limits, drive, delay_s));
   }
   r.operator_acceleration_m_s2 = std::min(r.operator_acceleration_m_s2, drive.acceleration_m_s2);
-  const DriveAbility kept{r.operator_acceleration_m_s2, drive.braking_m_s2};
+  const DriveAbility kept{r.operator_acceleration_m_s2, drive.braking_m_s2, drive.torque_lag_s};
   for (const double delay_s : kLateFloorDelaysS) {
     r.operator_floors.push_back(causal_floor(log, plant.scenario().saw, r.limits, kept, delay_s));
   }

@@ -5,7 +5,8 @@
 //   - heads for the oracle's feed there, min(max feed, K1 limit / K_j), the entry speed on
 //     the entry;
 //   - gets there as fast as the carriage drive can, at its current limit with this run's
-//     moving mass, friction and the cut's feed force counted;
+//     moving mass, friction and the cut's feed force counted, and with its torque behind
+//     the command by the converter's current loop: no drive brakes the instant it is told;
 // and the saw's current follows it through the saw's own lag, on a copy of the run's saw
 // motor. The floor's run is judged by compute_metrics, as the firmware's is.
 #pragma once
@@ -20,11 +21,12 @@ namespace bench {
 struct DriveAbility {
   double acceleration_m_s2;
   double braking_m_s2;
+  double torque_lag_s = 0.0;  // the armature current's first-order lag behind its reference
 };
 
 // The carriage's acceleration and braking at the converter's current limit: its torque
 // on the motor shaft's inertia, the gearbox's and the moving mass's, against or with the
-// rolling friction and the feed force of a cut at `saw_load_a`.
+// rolling friction and the feed force of a cut at `saw_load_a`; and the current loop's lag.
 DriveAbility drive_ability(const plant_sim::DriveParameters& drive, double moving_mass_kg,
                            double saw_load_a);
 
