@@ -32,8 +32,9 @@ FastLimits fast_limits(const Config& c) {
   hold(Hold::lost_time, ticks_for(c.tach_lost_time_s));
   l.entry_rpm = entry_rpm(c);
   // A live tachometer's reading moves by a count within one and a half of its ripple
-  // cycles at the entry feed; at least 40 ms.
-  const float ripple_period_s = 60.0F / (kTachRippleCyclesPerRev * control::max(l.entry_rpm, 1.0F));
+  // cycles, at the slowest feed the check admits; at least 40 ms.
+  const float slowest_rpm = control::max(kStillShareOfEntry * l.entry_rpm, 1.0F);
+  const float ripple_period_s = 60.0F / (kTachRippleCyclesPerRev * slowest_rpm);
   hold(Hold::ripple_time, ticks_for(control::max(0.04F, 1.5F * ripple_period_s)));
   hold(Hold::backwards_time, ticks_for(0.1F));
   const float tau = c.speed_reference_filter_s;

@@ -210,50 +210,58 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
 }
 
 // The waveform converter's samples since the last tick, through the cycle meter; each
-// cycle it closes goes into the window's mains record and, with the carriage's mean
-// speed over it, to the knot watch. An overrun lost samples, so the cycle under way is
-// dropped, not measured short, and the watch starts again.
+// cycle it closes goes into the window's mains record. The tick's samples, with the last
+// tick's, are half a cycle for the knot watch (half_cycle_meter.hpp). An overrun lost
+// samples, so the cycle under way is dropped, not measured short, and the watch starts
+// again.
 [[gnu::always_inline]] inline void SpeedLoop::meter_mains() {
   if (io_.waveform == nullptr) {
     return;
   }
-  cycle_speed_sum_rpm_ += seen_speed_.rpm();
-  ++cycle_ticks_;
   hal::WaveformSample samples[kWaveformSamplesPerTick];
   const auto got = io_.waveform->read(samples, kWaveformSamplesPerTick);
   if (!got.ok()) {
     mains_meter_.restart();
+    half_cycle_.reset();
     rise_watch_.reset();
     if (!load_.watch.transducer) {
       hard_wood_ceiling_rpm_ = 0.0F;
     }
-    cycle_speed_sum_rpm_ = 0.0F;
-    cycle_ticks_ = 0;
     return;
   }
+  identification::TickSums<float> sums{0.0F, static_cast<std::uint32_t>(got.value)};
+  const float offset_a = mains_meter_.current_offset_a();
   for (std::size_t i = 0; i < got.value; ++i) {
-    if (mains_meter_.add(scaling_.phase_current.to_physical(samples[i].current),
-                         scaling_.phase_voltage.to_physical(samples[i].voltage))) {
+    const float current_a = scaling_.phase_current.to_physical(samples[i].current);
+    sums.current_sq_a2 += (current_a - offset_a) * (current_a - offset_a);
+    if (mains_meter_.add(current_a, scaling_.phase_voltage.to_physical(samples[i].voltage))) {
       const auto& c = mains_meter_.cycle();
       mains_sum_.current_a += c.current_rms_a;
       mains_sum_.active_current_a += c.active_current_a;
       mains_sum_.reactive_current_a += c.reactive_current_a;
       ++mains_sum_.cycles;
-      const float cycle_rpm = cycle_speed_sum_rpm_ / static_cast<float>(cycle_ticks_);
-      cycle_speed_sum_rpm_ = 0.0F;
-      cycle_ticks_ = 0;
-      if (!watching(false)) {
-        rise_watch_.reset();
-      } else {
-        const float cycle_s =
-            static_cast<float>(c.samples) /
-            static_cast<float>(control::max(scaling_.waveform_rate_hz, std::uint32_t{1}));
-        const auto in = watch_input(c.current_rms_a, cycle_rpm, cycle_s);
-        const float ceiling_rpm = rise_watch_.step(in);
-        take_watch(ceiling_rpm, rise_watch_.wood_gain_a_per_rpm());
-      }
     }
   }
+  watch_half_cycle(sums);
+}
+
+// Each tick's half cycle to the knot watch, with the carriage's speed as the measure sees
+// it (the watch's pairs take its mean over the two). A knot is taken when two ticks in a
+// row see it: one value rests on 20 samples, and their noise through the lag's derivative
+// (times T_j / 5 ms) is of the margin's order on the noisier saws (docs/bench.md).
+[[gnu::always_inline]] inline void SpeedLoop::watch_half_cycle(
+    const identification::TickSums<float>& sums) {
+  const float mean_sq_a2 = half_cycle_.step(sums);
+  if (!watching(false) || !(mean_sq_a2 > 0.0F)) {
+    rise_watch_.reset();
+    rise_seen_ = false;
+    return;
+  }
+  const float rms_a = control::sqrt(mean_sq_a2);
+  const float ceiling_rpm = rise_watch_.step(watch_input(rms_a, seen_speed_.rpm(), kDt));
+  const bool confirmed = ceiling_rpm > 0.0F && rise_seen_;
+  rise_seen_ = ceiling_rpm > 0.0F;
+  take_watch(confirmed ? ceiling_rpm : 0.0F, rise_watch_.wood_gain_a_per_rpm());
 }
 
 // On a measure through the transducer the watch takes its 5 ms samples.

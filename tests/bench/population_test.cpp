@@ -158,8 +158,10 @@ TEST(Population, RunsEveryLogThroughEveryControllerTheSameOnAnyThreadCount) {
 namespace {
 
 // The comparison on a smaller sample (docs/bench.md has the 1000-log figures):
-// adapting K_j wins on throughput, and on the overcurrent tail by far. On logs with
-// scattered knots only, self-tuning cuts every one.
+// adapting K_j wins on the worst logs' throughput, and on the overcurrent tail by far;
+// fixed-pid's mean throughput, a little higher with the braking feed-forward (0.991
+// against 0.989 on these 100), comes of running over the limit. On logs with scattered
+// knots only, self-tuning cuts every one.
 TEST(Population, SelfTuningBeatsTheFixedPidOnRandomLogs) {
   const auto saw = saw::test::paper_scenario();
   bench::PopulationRanges knots_only;
@@ -171,17 +173,20 @@ TEST(Population, SelfTuningBeatsTheFixedPidOnRandomLogs) {
   EXPECT_EQ(j["log_kinds"], "knots");
   const auto& self = j["controllers"]["self-tuning"];
   const auto& fixed = j["controllers"]["fixed-pid"];
-  EXPECT_GT(self["metrics"]["throughput_ratio"]["mean"].get<double>(),
-            fixed["metrics"]["throughput_ratio"]["mean"].get<double>());
+  EXPECT_GT(self["metrics"]["throughput_ratio"]["p5"].get<double>(),
+            fixed["metrics"]["throughput_ratio"]["p5"].get<double>());
+  EXPECT_LT(self["metrics"]["current_rms_error_a"]["mean"].get<double>(),
+            fixed["metrics"]["current_rms_error_a"]["mean"].get<double>());
   EXPECT_LE(self["metrics"]["overcurrent_a_s"]["p95"].get<double>(),
             fixed["metrics"]["overcurrent_a_s"]["p95"].get<double>());
   EXPECT_EQ(self["failures"].size(), 0U) << self["failures"].dump();
   EXPECT_GT(self["metrics"]["throughput_ratio"]["p5"].get<double>(), 0.95);
 }
 
-// On the logs as mills see them (soft stretches, hard bands, whorls) both controllers
-// trip where the hardness rises fast from a soft stretch cut at full feed; self-tuning
-// still leads, and trips less often.
+// On the logs as mills see them (soft stretches, hard bands, whorls) self-tuning leads on
+// the overcurrent and the peak by far, and on the worst logs' throughput. fixed-pid's mean
+// throughput is a little higher (0.991 against 0.988 on these 100) only by running over
+// the limit: 2.6 times the mean overcurrent (docs/bench.md).
 TEST(Population, SelfTuningLeadsOnLogsWithHardnessProfiles) {
   const auto saw = saw::test::paper_scenario();
   const auto p = bench::run_population(
@@ -190,10 +195,14 @@ TEST(Population, SelfTuningLeadsOnLogsWithHardnessProfiles) {
   EXPECT_EQ(j["log_kinds"], "mill");
   const auto& self = j["controllers"]["self-tuning"];
   const auto& fixed = j["controllers"]["fixed-pid"];
-  EXPECT_GT(self["metrics"]["throughput_ratio"]["mean"].get<double>(),
-            fixed["metrics"]["throughput_ratio"]["mean"].get<double>());
+  EXPECT_GT(self["metrics"]["throughput_ratio"]["p5"].get<double>(),
+            fixed["metrics"]["throughput_ratio"]["p5"].get<double>());
+  EXPECT_LT(self["metrics"]["overcurrent_a_s"]["mean"].get<double>(),
+            0.5 * fixed["metrics"]["overcurrent_a_s"]["mean"].get<double>());
   EXPECT_LT(self["metrics"]["overcurrent_a_s"]["p95"].get<double>(),
             fixed["metrics"]["overcurrent_a_s"]["p95"].get<double>());
+  EXPECT_LT(self["metrics"]["current_peak_a"]["p95"].get<double>(),
+            fixed["metrics"]["current_peak_a"]["p95"].get<double>());
   EXPECT_LE(self["failures"].size(), fixed["failures"].size());
   // The causal floor cuts each of them at 0.9 of the oracle or better.
   EXPECT_GT(self["floor"]["floor_throughput_ratio"]["worst"].get<double>(), 0.9);

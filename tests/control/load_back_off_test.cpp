@@ -88,12 +88,12 @@ LoadBackOff<double> after_a_knot() {
 }
 
 // How many samples in a row, from the first after the episode, the PID's feed is held at
-// the feed before the knot, with the load at `load_a(k)`.
+// the feed before the knot, with the load at `load_a(k)` and the carriage at `speed_rpm`.
 template <typename Load>
-int samples_held(LoadBackOff<double>& b, Load load_a) {
+int samples_held(LoadBackOff<double>& b, Load load_a, double speed_rpm = 597.0) {
   int held = 0;
   for (int k = 0; k < 40; ++k) {
-    const auto d = b.step(sample(load_a(k), 597.0, kKj, kKj));
+    const auto d = b.step(sample(load_a(k), speed_rpm, kKj, kKj));
     EXPECT_FALSE(d.engaged);
     if (d.ceiling_rpm > 0.0) {
       EXPECT_EQ(d.ceiling_rpm, 597.0);
@@ -109,9 +109,16 @@ TEST(LoadBackOff, AfterAKnotThePidMayNotRunPastTheFeedBeforeIt) {
   // (0.45 s, 11 samples) the PID's feed is held at the start's, ...
   auto back = after_a_knot();
   EXPECT_EQ(samples_held(back, [](int k) { return k < 5 ? 12.0 : kSetpointA - 0.5; }), 11);
-  // ... and while it is still short of the setpoint band, up to the cluster's 1 s.
+  // ... and while it is still short of the setpoint band and the carriage has not come
+  // back to that feed, up to the cluster's 1 s.
   auto short_of_it = after_a_knot();
-  EXPECT_EQ(samples_held(short_of_it, [](int) { return 12.0; }), 25);
+  EXPECT_EQ(samples_held(
+                short_of_it, [](int) { return 12.0; }, 500.0),
+            25);
+  // Once the carriage has run at that feed for a lag (here from the first sample), a load
+  // still short of the band is softer wood: the cap goes with the 3 T_j.
+  auto softer = after_a_knot();
+  EXPECT_EQ(samples_held(softer, [](int) { return 12.0; }), 11);
 }
 
 TEST(LoadBackOff, WhileTheCarriageBrakesThePredictionAnswersTheSpeedBefore) {

@@ -109,7 +109,7 @@ const char* hold_text(firmware::Hold h) {
     case firmware::Hold::lost_time:
       return "`tach_lost_time_s`";
     case firmware::Hold::ripple_time:
-      return "1.5 ripple cycles at the entry feed, at least 40 ms";
+      return "1.5 ripple cycles at 0.8 of the entry feed, at least 40 ms";
     case firmware::Hold::backwards_time:
       return "0.1 s";
     case firmware::Hold::count_:

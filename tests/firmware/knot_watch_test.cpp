@@ -1,6 +1,7 @@
 // The 5 ms loop's knot watch, end to end on paper-fig6: the carriage starts braking for
 // the 1.8x knot inside the window whose mains cycles first show it, before the 40 ms
-// loop has seen that window; without the back-off it does not. The same on the
+// loop has seen that window, within 20 ms of the knot's entry; without the back-off it
+// does not. The same on the
 // transducer's samples (load_measure 1), which show it later and smaller.
 #include <gtest/gtest.h>
 
@@ -73,6 +74,29 @@ TEST(KnotWatch, TheCarriageBrakesInTheWindowThatFirstShowsTheKnot) {
   const std::size_t j = knot_window(without, &Window::mains_current_a, 1.5);
   ASSERT_LT(j, without.size());
   EXPECT_GT(without[j].reference_m_min, without[j - 1].reference_m_min - 0.5);
+}
+
+TEST(KnotWatch, OnTheWaveformTheDriveBrakesWithinTwentyMillisecondsOfTheKnot) {
+  // The half cycles show the knot a tick or two after it enters; two in a row take it.
+  // On the plant's truth: from the blade meeting the knot at 1.2 m to the armature
+  // current past -10 A, braking (measured 16 ms; a whole cycle and its pair took 25).
+  saw::test::SimFirmware sim(saw::test::paper_scenario());
+  sim.ready_to_start();
+  ASSERT_EQ(sim.command("START"), "OK");
+  double entered_s = -1.0;
+  double braking_s = -1.0;
+  sim.on_step([&] {
+    const auto& t = sim.plant().truth();
+    if (entered_s < 0.0 && t.cut_position_m >= 1.2) {
+      entered_s = t.time_s;
+    }
+    if (entered_s >= 0.0 && braking_s < 0.0 && t.armature_current_a < -10.0) {
+      braking_s = t.time_s;
+    }
+  });
+  ASSERT_TRUE(sim.run_until([&] { return braking_s >= 0.0; }, 60.0));
+  EXPECT_LT(braking_s - entered_s, 0.020);
+  EXPECT_GT(braking_s - entered_s, 0.005);  // a tick and the current loop's lag at least
 }
 
 TEST(KnotWatch, OnTheTransducerTheCarriageBrakesInTheWindowThatFirstShowsTheKnot) {

@@ -301,12 +301,14 @@ TEST_F(Supervisor, ATachometerFrozenInTheEntryIsFoundWithinTwoRippleCycles) {
       sim_.run_until([&] { return sim_.plant().truth().feed_m_min > 0.95 * entry_m_min; }, 10.0));
   sim_.run_for_ms(100);
   // At the entry feed the drive pushes little: the charge rule would take long. The
-  // reading of a live tachometer moves within 1.5 ripple cycles (16 a turn).
+  // reading of a live tachometer moves within 1.5 ripple cycles (16 a turn) at the
+  // slowest the check admits, 0.8 of the entry feed.
   const double frozen = tach_reading();
   sim_.board().tachometer_fake().set_fault([frozen](double) { return frozen; });
   const double entry_rpm =
       entry_m_min / 60.0 / static_cast<double>(firmware::Config{}.feed_per_rpm_m_s);
-  const double still_ms = std::max(40.0, 1.5 * 60000.0 / (16.0 * entry_rpm));
+  const double still_ms = std::max(
+      40.0, 1.5 * 60000.0 / (16.0 * static_cast<double>(firmware::kStillShareOfEntry) * entry_rpm));
   const int took = ms_until([&] { return latched(Fault::tachometer); }, 1000);
   ASSERT_GE(took, 0);
   EXPECT_GE(took, still_ms - 2 * kPeriodMs);

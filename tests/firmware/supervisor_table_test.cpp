@@ -105,15 +105,15 @@ const std::map<std::string, Provocation> kProvocations = {
         in.armature_current_a = 45.0F;
       },
       Fault::tachometer, 60}},
-    // Frozen through the entry at the entry feed (1.5 ripple cycles at 136 rpm are 41 ms:
-    // 8 ticks), counted from the first repeat.
+    // Frozen through the entry at the entry feed (1.5 ripple cycles at 0.8 of 136 rpm are
+    // 52 ms: 10 ticks), counted from the first repeat.
     {"tachometer_still",
      {[](auto& in, auto& ctx, auto) {
         in.tach_counts = 2100;
         ctx.state = CycleState::entry;
         ctx.reference_rpm = kLimits.entry_rpm;
       },
-      Fault::tachometer, 8, 1}},
+      Fault::tachometer, 10, 1}},
     // 0.1 s against the engaged direction.
     {"tachometer_backwards",
      {[](auto& in, auto&, auto) { in.speed_rpm = -25.0F; }, Fault::tachometer, 20}},

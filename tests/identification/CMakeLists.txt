@@ -3,5 +3,6 @@ saw_add_test(kj_estimator_test SOURCES kj_estimator_test.cpp LIBS identification
 saw_add_test(kj_tracking_test SOURCES kj_tracking_test.cpp LIBS identification)
 saw_add_test(estimator_guards_test SOURCES estimator_guards_test.cpp LIBS identification)
 saw_add_test(cycle_meter_test SOURCES cycle_meter_test.cpp LIBS identification)
+saw_add_test(half_cycle_meter_test SOURCES half_cycle_meter_test.cpp LIBS identification)
 saw_add_test(load_measure_test SOURCES load_measure_test.cpp LIBS identification)
 saw_add_test(integral_fit_test SOURCES integral_fit_test.cpp LIBS identification)

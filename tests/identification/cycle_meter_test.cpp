@@ -62,6 +62,10 @@ TEST(CycleMeter, RemovesTheConvertersOffsets) {
   ASSERT_FALSE(cycles.empty());
   EXPECT_NEAR(cycles.back().current_rms_a, 30.0, 0.01);
   EXPECT_NEAR(cycles.back().active_current_a, 30.0 * std::cos(0.6), 0.01);
+  // The offset itself, filtered over 50 cycles: after 15 cycles 1 - (49/50)^15 of it.
+  EXPECT_NEAR(m.current_offset_a(), 1.5 * (1.0 - std::pow(49.0 / 50.0, cycles.size())), 0.01);
+  run(m, w, 6.0, 0.3007);
+  EXPECT_NEAR(m.current_offset_a(), 1.5, 0.01);
 }
 
 // Off-nominal mains: 49 Hz is 40.8 samples a cycle, 60 Hz 33.3; the cycles alternate in

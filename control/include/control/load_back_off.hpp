@@ -10,8 +10,9 @@
 // (the loop's own overshoot is no knot). Then:
 // - the feed is the lower of the present speed scaled by setpoint / predicted and
 //   setpoint / K_j (the estimate catches up with the knot within a few samples), never
-//   above the feed at the episode's start; once the estimate falls, it lags the knot's
-//   passing, and the prediction alone sets the feed;
+//   above the feed at the episode's start (the higher of this sample's mean speed and
+//   the last's: the 5 ms knot watch has often begun to brake within the sample); once
+//   the estimate falls, it lags the knot's passing, and the prediction alone sets the feed;
 // - the episode ends when the estimate, having risen over the margin, is back within
 //   it of its value at the start (the knot has passed: the feed is back where it was);
 //   or when the load has settled within the margin of the setpoint (a hard band: the
@@ -64,6 +65,10 @@ class LoadBackOff {
   // After an episode the load dips under the setpoint only because it lags the feed's
   // dip; for this many lags the PID may not take the feed past where it was before.
   static constexpr Scalar kAftermathLags = Scalar{3};
+  // Short of the setpoint band, the cap holds until the carriage has run at it (within
+  // 2 %) for one lag: then the load it shows is the wood's, not the lag's.
+  static constexpr auto kAtCap = static_cast<Scalar>(0.98);
+  static constexpr Scalar kAtCapLags = Scalar{1};
 
   // A new cut: no history. The first sample after it only primes the derivative.
   void reset() { *this = LoadBackOff{}; }
@@ -76,6 +81,8 @@ class LoadBackOff {
     // while the carriage brakes the speed falls by a tenth in a sample.
     const Scalar driving_rpm = in.seen_rpm - in.speed_delay * (in.seen_rpm - previous_seen_rpm_);
     const Scalar moving_rpm = in.speed_rpm - in.speed_delay * (in.speed_rpm - previous_speed_rpm_);
+    // The 5 ms knot watch may have begun braking in this window already.
+    const Scalar before_rpm = max(in.speed_rpm, previous_speed_rpm_);
     previous_seen_rpm_ = in.seen_rpm;
     previous_speed_rpm_ = in.speed_rpm;
     const bool primed = primed_;
@@ -92,7 +99,7 @@ class LoadBackOff {
       active_ = true;
       samples_ = 0;
       if (since_end_ > kClusterSamples || episodes_ == 0U) {
-        feed_before_rpm_ = in.speed_rpm;
+        feed_before_rpm_ = before_rpm;
         kj_start_ = in.kj_before;
         in_cluster_ = 0U;
       }
@@ -106,7 +113,17 @@ class LoadBackOff {
       // bring back (a cluster held the feed down longer): the PID may not race it.
       const bool lagging =
           static_cast<Scalar>(since_end_) * in.sample_period_s < kAftermathLags * in.load_lag_s;
-      const bool short_of_band = in.load_a < in.setpoint_a - in.margin * in.setpoint_a;
+      // Once the carriage has run at the cap for a lag, a load still short of the band is
+      // softer wood, not the lag: the cap goes (on the mill population it held the feed
+      // at the knot's start through whole soft stretches, 0.3 % of throughput).
+      const bool at_cap = in.speed_rpm >= kAtCap * feed_before_rpm_;
+      at_cap_samples_ =
+          at_cap ? static_cast<std::uint8_t>(at_cap_samples_ < 0xFFU ? at_cap_samples_ + 1U : 0xFFU)
+                 : std::uint8_t{0};
+      const bool settled_at_cap =
+          static_cast<Scalar>(at_cap_samples_) * in.sample_period_s >= kAtCapLags * in.load_lag_s;
+      const bool short_of_band =
+          in.load_a < in.setpoint_a - in.margin * in.setpoint_a && !settled_at_cap;
       const bool aftermath =
           episodes_ > 0U && since_end_ <= kClusterSamples && (lagging || short_of_band);
       return {false, Scalar{0}, aftermath ? feed_before_rpm_ : Scalar{0}};
@@ -183,6 +200,7 @@ class LoadBackOff {
   bool active_ = false;
   bool estimate_rose_ = false;  // the estimate has caught the harder wood
   bool primed_ = false;
+  std::uint8_t at_cap_samples_ = 0;  // in a row after an episode at its cap, up to 255
 };
 
 }  // namespace control

@@ -1,24 +1,25 @@
 // The knot watch of the 5 ms loop: the same test as the fast back-off's
-// (load_back_off.hpp), on each mains cycle the waveform path closes, or on the
-// transducer's 5 ms samples, rather than on the 40 ms window's mean. A window's mean
-// shows a knot half a window late, and the 40 ms loop acts only at the window's end: on
-// paper-fig6 the first cycle that shows the knot closes 20 ms before the window that
-// contains it, and the carriage can brake 0.25 m/min in each of those 5 ms ticks.
+// (load_back_off.hpp), on the waveform path's half mains cycles, one a tick
+// (identification/half_cycle_meter.hpp), or on the transducer's 5 ms samples, rather than
+// on the 40 ms window's mean. A window's mean shows a knot half a window late, and the
+// 40 ms loop acts only at the window's end; the carriage can brake 0.25 m/min in each
+// 5 ms tick before it.
 //
-// It works on pairs: the mean of the last two cycles. With an even number of waveform
-// samples per cycle, consecutive cycles alternate in their sampling phase, and their RMS
-// values by a few tenths of a percent; a pair cancels that, and the derivative of it,
-// which the lag multiplies by T_j / 20 ms = 6, would otherwise be a false knot. Then, as
-// in the back-off, the load the present feed settles to is I + T dI/dt, and a knot is
-// that prediction over the setpoint by the margin, with the gain it implies over the
-// 40 ms loop's K_j by as much. The gain is the prediction over the same prediction of the
-// speed as the measure sees it (seen_speed.hpp): the speed of the moment would read the
+// It works on pairs: the mean of the last two values. Consecutive half cycles sit a
+// quarter cycle apart, and off the nominal frequency what their windows leave of the
+// square's ripple changes sign from one to the next: a pair cancels that, and the
+// derivative between pairs a tick apart spans two ticks, a whole period of the ripple,
+// where the lag would multiply it by T_j / 5 ms = 30 into a false knot. Then, as in the
+// back-off, the load the present feed settles to is I + T dI/dt, and a knot is that
+// prediction over the setpoint by the margin, with the gain it implies over the 40 ms
+// loop's K_j by as much. The gain is the prediction over the same prediction of the speed
+// as the measure sees it (seen_speed.hpp): the speed of the moment would read the
 // measure's lag as harder wood while the carriage brakes. Its answer is a ceiling on the
-// feed, setpoint / gain, for the caller to hold until the 40 ms loop has seen the cycles;
+// feed, setpoint / gain, for the caller to hold until the 40 ms loop has seen the ticks;
 // and each pair's gain, which the caller weighs against the 40 ms loop's estimate.
 //
 // On the transducer the samples come every 5 ms and a block of a mains cycle's worth of
-// them takes a cycle's place (their mean cancels the square's ripple at twice the mains
+// them takes a value's place (their mean cancels the square's ripple at twice the mains
 // frequency, which the 5 ms sampling aliases into an alternation); the pairs slide by one
 // sample, so a knot is judged every tick. Numbers in, numbers out.
 #pragma once
@@ -32,10 +33,10 @@ namespace control {
 
 template <Real Scalar>
 struct RiseWatchInput {
-  Scalar load_a;        // the cycle's load (or the sample's), in the 40 ms loop's measure
+  Scalar load_a;        // the half cycle's load (or the sample's), in the 40 ms loop's measure
   Scalar seen_rpm;      // the mean speed over it as the measure sees it (seen_speed.hpp)
   Scalar speed_rpm;     // and that speed now
-  Scalar cycle_s;       // a cycle's length, the derivative's span
+  Scalar cycle_s;       // the values' spacing (a tick, or a block), the derivative's span
   Scalar setpoint_a;    // in the same measure, after the override
   Scalar kj_a_per_rpm;  // the 40 ms loop's K_j
   Scalar load_lag_s;    // the lag the measure shows: T_j, and the transducer's
@@ -71,17 +72,18 @@ RiseJudgement<Scalar> judge_rise(const Scalar (&pair_a)[2], Scalar pair_rpm,
   return {in.speed_rpm * in.setpoint_a / predicted_a, gain};
 }
 
-// On the waveform path's mains cycles.
+// On the waveform path's half cycles.
 template <Real Scalar>
 class LoadRiseWatch {
  public:
-  // Out of the cut, or a cycle lost: the pairs start again.
+  // Out of the cut, or samples lost: the pairs start again.
   void reset() { *this = LoadRiseWatch{}; }
 
   // The latest pair's gain of the wood [A/rpm], 0 for none yet.
   Scalar wood_gain_a_per_rpm() const { return gain_a_per_rpm_; }
 
-  // One closed cycle: the feed ceiling the cycles ask for [rpm], or 0 for none.
+  // One half cycle (in.cycle_s its spacing, a tick): the feed ceiling the values ask for
+  // [rpm], or 0 for none.
   Scalar step(const RiseWatchInput<Scalar>& in) {
     if (!valid_rise_input(in)) {
       reset();
@@ -108,7 +110,7 @@ class LoadRiseWatch {
   Scalar last_rpm_ = Scalar{0};
   Scalar last_pair_a_ = Scalar{0};
   Scalar gain_a_per_rpm_ = Scalar{0};
-  std::uint32_t cycles_ = 0;  // cycles seen, up to the two a derivative needs
+  std::uint32_t cycles_ = 0;  // values seen, up to the two a derivative needs
 };
 
 // On the transducer's samples, kBlock of them to a cycle: the last 3 blocks of the load

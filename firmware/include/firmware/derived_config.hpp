@@ -31,6 +31,11 @@ inline constexpr int kHoldCount = static_cast<int>(Hold::count_);
 static_assert(kHoldCount == 8, "FastLimits gives each policy a default");
 
 // What the 5 ms loop derives from its configuration.
+// The tachometer-still check (supervisor.hpp) judges the entry above this share of the
+// entry feed, and its hold is 1.5 ripple cycles there: a hard log's entry goes below the
+// entry feed (the guard, the knot watch), where a live reading can stand for longer.
+inline constexpr float kStillShareOfEntry = 0.8F;
+
 struct FastLimits {
   std::uint32_t hold_ticks[kHoldCount] = {1, 1, 1, 1, 1, 1, 1, 1};  // by Hold
   float entry_rpm = 0.0F;                                           // the entry feed, as a speed

@@ -20,6 +20,7 @@
 #include "firmware/supervisor.hpp"
 #include "firmware/timing.hpp"
 #include "identification/cycle_meter.hpp"
+#include "identification/half_cycle_meter.hpp"
 
 namespace firmware {
 
@@ -58,6 +59,7 @@ class SpeedLoop {
   void see_speed(float speed_rpm);
   void meter_mains();
   void watch_transducer(const FastInputs& in);
+  void watch_half_cycle(const identification::TickSums<float>& sums);
   bool watching(bool transducer);
   control::RiseWatchInput<float> watch_input(float current_a, float seen_rpm, float cycle_s) const;
   void take_watch(float ceiling_rpm, float gain);
@@ -78,16 +80,16 @@ class SpeedLoop {
   TickWindow building_{};  // the window being filled
   identification::CycleMeter<float> mains_meter_;
   MainsWindow mains_sum_{};  // the cycles closed in the window being filled
-  control::LoadRiseWatch<float> rise_watch_{};
-  float knot_ceiling_rpm_ = 0.0F;           // 0: none
-  std::uint32_t ceiling_until_window_ = 0;  // held until the 40 ms loop answers this window
-  float hard_wood_ceiling_rpm_ = 0.0F;      // 0: none
-  float cycle_speed_sum_rpm_ = 0.0F;        // over the mains cycle under way
-  std::uint32_t cycle_ticks_ = 0;
+  identification::HalfCycleMeter<float> half_cycle_{};
+  control::LoadRiseWatch<float> rise_watch_{};  // on the half cycles
+  float knot_ceiling_rpm_ = 0.0F;               // 0: none
+  std::uint32_t ceiling_until_window_ = 0;      // held until the 40 ms loop answers this window
+  float hard_wood_ceiling_rpm_ = 0.0F;          // 0: none
   control::SeenSpeed<float> seen_speed_{};
   control::SampleRiseWatch<float, kTicksPerMainsCycle> sample_watch_{};
   std::uint32_t window_number_ = 0;
   bool window_saturated_ = false;
+  bool rise_seen_ = false;  // the last half cycle saw a knot
 };
 
 }  // namespace firmware

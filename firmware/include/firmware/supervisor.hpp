@@ -281,7 +281,8 @@ class FastSupervisor {
     // 5 ms sampling sees, and a live reading moves within 1.5 ripple cycles. At cut
     // speeds the ripple aliases to near DC, and the rule would trip a live tachometer.
     s.tach_still = in.tach_counts == last_tach_counts_ && ctx.engaged != Direction::none &&
-                   ctx.state == CycleState::entry && ctx.reference_rpm > 0.5F * limits.entry_rpm;
+                   ctx.state == CycleState::entry &&
+                   ctx.reference_rpm > kStillShareOfEntry * limits.entry_rpm;
     s.tach_backwards =
         (ctx.engaged == Direction::forward && in.speed_rpm < -supervision::kBackwardsRpm) ||
         (ctx.engaged == Direction::reverse && in.speed_rpm > supervision::kBackwardsRpm);

@@ -65,6 +65,11 @@ class CycleMeter {
 
   const CycleMeasurement<Scalar>& cycle() const { return cycle_; }
 
+  // The current converter's offset [A]: the whole cycles' means, filtered over about a
+  // second. One cycle's mean carries the noise of its samples, and a half cycle, which
+  // must take the offset out (half_cycle_meter.hpp), would carry it as a false rise.
+  Scalar current_offset_a() const { return current_offset_a_; }
+
   // Drops the cycle under way (samples were lost): the next starts at a crossing.
   constexpr void restart() {
     clear();
@@ -87,6 +92,7 @@ class CycleMeter {
       const Scalar reactive_sq = ii - active * active;
       cycle_ = {current, voltage, active,
                 reactive_sq > Scalar{0} ? control::sqrt(reactive_sq) : Scalar{0}, count_};
+      current_offset_a_ += (mean_i - current_offset_a_) * kOffsetShare;
       // A sine's peak is sqrt(2) its RMS: arm at a quarter of it.
       arm_level_v_ = Scalar{0.25} * static_cast<Scalar>(1.41421356) * voltage;
     }
@@ -99,8 +105,11 @@ class CycleMeter {
     armed_ = false;
   }
 
+  static constexpr Scalar kOffsetShare = Scalar{1} / Scalar{50};
+
   std::uint32_t nominal_;
   CycleMeasurement<Scalar> cycle_{};
+  Scalar current_offset_a_ = Scalar{0};
   Scalar sum_i_ = Scalar{0};
   Scalar sum_v_ = Scalar{0};
   Scalar sum_ii_ = Scalar{0};

@@ -152,11 +152,15 @@ void add_armature_current_cases(std::vector<FaultCase>& cases, Phase p, const Se
 void add_sensor_cases(std::vector<FaultCase>& cases) {
   // A frozen tachometer is caught by 1.5 A s of drive current above 10 A pushed against
   // it: in the cut, where the drive carries little more than the cutting force, the speed
-  // PI takes about 0.1 s beyond the lost-time rule's to wind up there (372 ms measured).
+  // PI winds up there only as the feed moves, and on paper-fig6 the feed moves most at
+  // the knot, 0.2 m past the injection: the charge comes in the PID's swings before it
+  // and the braking for it, through the +-10 A where nothing counts (369 ms measured
+  // with the knot watch on whole cycles, 419 ms on half cycles): 0.15 s beyond the
+  // lost-time rule's.
   const SensorBudgets budgets{
       budget(Fault::saw_current_sensor, 3 * kPeriodMs),
       budget(Fault::tachometer, 3 * kPeriodMs),
-      budget(Fault::tachometer, ms(kDefaults.tach_lost_time_s)) + 100.0,
+      budget(Fault::tachometer, ms(kDefaults.tach_lost_time_s)) + 150.0,
       budget(Fault::tachometer, 3 * kPeriodMs),
       budget(Fault::armature_current_sensor, 3 * kPeriodMs),
       budget(Fault::saw_current_sensor, ms(kDefaults.sensor_stuck_time_s)) + 2000.0,

@@ -100,10 +100,11 @@ std::vector<std::string> controller_setup(Controller c, const plant_sim::Scenari
       return {};
     case Controller::fixed_pid:
       // K_j frozen at a mid-range log's: 30 cm, hardness 1, on this saw. Its back-off's
-      // prediction on the present speed, and no braking feed-forward: the fixed loop's
-      // best (docs/bench.md).
+      // prediction on the present speed: the fixed loop's best (docs/bench.md). It keeps
+      // the braking feed-forward, which with the knot watch on half cycles is better for
+      // it on every figure of the population.
       return {"SET fixed_kj_a_per_rpm " + number(s.saw.load_coefficient_a_per_rpm_cm * 30.0),
-              "SET backoff_speed_delay 0", "SET knot_feed_forward 0"};
+              "SET backoff_speed_delay 0"};
     case Controller::constant_feed:
       // A sawyer sets a fixed feed by the ammeter's red line: no more than 0.2 s over the
       // overload level. Under the firmware's own 4 s the search runs the motor at 1.6
