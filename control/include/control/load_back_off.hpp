@@ -81,8 +81,7 @@ class LoadBackOff {
     // while the carriage brakes the speed falls by a tenth in a sample.
     const Scalar driving_rpm = in.seen_rpm - in.speed_delay * (in.seen_rpm - previous_seen_rpm_);
     const Scalar moving_rpm = in.speed_rpm - in.speed_delay * (in.speed_rpm - previous_speed_rpm_);
-    // The 5 ms knot watch may have begun braking in this window already.
-    const Scalar before_rpm = max(in.speed_rpm, previous_speed_rpm_);
+    const Scalar earlier_rpm = previous_speed_rpm_;
     previous_seen_rpm_ = in.seen_rpm;
     previous_speed_rpm_ = in.speed_rpm;
     const bool primed = primed_;
@@ -99,7 +98,10 @@ class LoadBackOff {
       active_ = true;
       samples_ = 0;
       if (since_end_ > kClusterSamples || episodes_ == 0U) {
-        feed_before_rpm_ = before_rpm;
+        // The 5 ms knot watch may have begun braking in this window already (the last
+        // window's speed may be a nonsense one's: compared only once it is a number).
+        feed_before_rpm_ =
+            is_finite(earlier_rpm) && earlier_rpm > in.speed_rpm ? earlier_rpm : in.speed_rpm;
         kj_start_ = in.kj_before;
         in_cluster_ = 0U;
       }

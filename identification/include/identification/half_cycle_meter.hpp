@@ -52,7 +52,8 @@ class HalfCycleMeter {
     const Scalar sum_sq_a2 = tick.current_sq_a2 + last_sum_sq_a2_;
     last_sum_sq_a2_ = tick.current_sq_a2;
     last_count_ = static_cast<std::uint16_t>(tick.count <= kMaxCount ? tick.count : 0U);
-    if (!whole || !(sum_sq_a2 > Scalar{0}) || !control::is_finite(sum_sq_a2)) {
+    // Finite first: an ordered comparison with a NaN raises the invalid exception.
+    if (!whole || !control::is_finite(sum_sq_a2) || !(sum_sq_a2 > Scalar{0})) {
       return Scalar{0};
     }
     return sum_sq_a2 / static_cast<Scalar>(2U * tick.count);
