@@ -25,7 +25,7 @@ plant_sim::SawSpec first_order_saw() {
 }
 
 plant_sim::LogSpec uniform_log(double length_m, double diameter_cm) {
-  return {length_m, diameter_cm, diameter_cm, 1.0, {}, {}};
+  return {length_m, diameter_cm, diameter_cm, 1.0, {}, {}, 1.0, {}, {}, {}};
 }
 
 TEST(CausalFloor, AUniformLogIsCutAtTheLimitWithNoOvercurrent) {

@@ -35,6 +35,28 @@ TEST(BenchCommandLine, AScenarioRun) {
   EXPECT_EQ(o.settings, Args{"SET control_weight 2"});
 }
 
+TEST(BenchCommandLine, AWholeLogRun) {
+  const Args base = {"--scenario", "log.json", "--controller", "self-tuning", "--out", "d"};
+  EXPECT_FALSE(accepted(base).all_passes) << "the first pass only, unless asked";
+  Args all = base;
+  all.insert(all.end(), {"--passes", "all"});
+  EXPECT_TRUE(accepted(all).all_passes);
+  Args first = base;
+  first.insert(first.end(), {"--passes", "first"});
+  EXPECT_FALSE(accepted(first).all_passes);
+  Args bad = base;
+  bad.insert(bad.end(), {"--passes", "3"});
+  EXPECT_NE(refused(bad).find("--passes wants all or first"), std::string::npos);
+  EXPECT_NE(refused({"--scenario", "log.json", "--controller", "constant-feed", "--out", "d",
+                     "--passes", "all"})
+                .find("searched over whole runs"),
+            std::string::npos);
+  EXPECT_NE(refused({"--population", "3", "--seed", "1", "--controller", "all", "--out", "d",
+                     "--passes", "all"})
+                .find("--passes is for a --scenario"),
+            std::string::npos);
+}
+
 TEST(BenchCommandLine, AQemuRun) {
   const auto o = accepted({"--scenario", "s.json", "--controller", "self-tuning", "--out", "d",
                            "--target", "qemu", "--image", "pil.elf", "--icount-shift", "4"});

@@ -91,16 +91,16 @@ double trip_feed(double kj) {
 }
 
 TEST(ConstantFeedGuess, IsTheTripFeedOfTheLargestKjOnPlainWood) {
-  const plant_sim::LogSpec tapered = {3.0, 25.0, 40.0, 1.0, {}, {}};
+  const plant_sim::LogSpec tapered = {3.0, 25.0, 40.0, 1.0, {}, {}, 1.0, {}, {}, {}};
   EXPECT_NEAR(bench::constant_feed_guess_m_min(tapered, kKappa, kLimits, kTrip, 0.15),
               trip_feed(kKappa * 40.0), 1e-6);
-  const plant_sim::LogSpec soft = {3.0, 10.0, 10.0, 0.5, {}, {}};
+  const plant_sim::LogSpec soft = {3.0, 10.0, 10.0, 0.5, {}, {}, 1.0, {}, {}, {}};
   EXPECT_EQ(bench::constant_feed_guess_m_min(soft, kKappa, kLimits, kTrip, 0.15), 80.0);
 }
 
 TEST(ConstantFeedGuess, IsTheLargestFeedAtWhichNoKnotTrips) {
   for (const plant_sim::Knot& knot : {plant_sim::Knot{2.0, 0.3, 2.0}, {2.0, 0.03, 2.0}}) {
-    const plant_sim::LogSpec log = {4.0, 30.0, 30.0, 1.0, {}, {knot}};
+    const plant_sim::LogSpec log = {4.0, 30.0, 30.0, 1.0, {}, {knot}, 1.0, {}, {}, {}};
     const double guess = bench::constant_feed_guess_m_min(log, kKappa, kLimits, kTrip, 0.15);
     // The knot in the model at the guess, and 0.1 m/min (the model's step) above it.
     const auto trips = [&](double feed) {

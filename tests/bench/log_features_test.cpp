@@ -22,7 +22,7 @@ using plant_sim::LogSpec;
 constexpr int kDraws = 3000;
 
 LogSpec plain_log(double length_m) {
-  return LogSpec{length_m, 30.0, 34.0, 1.0, {}, {}};
+  return LogSpec{length_m, 30.0, 34.0, 1.0, {}, {}, 1.0, {}, {}, {}};
 }
 
 bool in(double v, const double (&range)[2]) {

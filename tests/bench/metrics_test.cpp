@@ -16,7 +16,7 @@ constexpr double kKappa = 0.001196;  // A/rpm per cm
 constexpr RunLimits kLimits{8.0, 0.15, 80.0, 17.9};
 
 plant_sim::LogSpec uniform_log(double length_m, double diameter_cm) {
-  return {length_m, diameter_cm, diameter_cm, 1.0, {}, {}};
+  return {length_m, diameter_cm, diameter_cm, 1.0, {}, {}, 1.0, {}, {}, {}};
 }
 
 TEST(Oracle, UniformLogIsEntryPlusTheFeedThatHoldsTheLimit) {
@@ -45,7 +45,7 @@ TEST(Oracle, TheFeedLimitCapsASoftLog) {
 
 TEST(Oracle, ATaperedLogIntegratesInClosedForm) {
   // K_j linear in x: the integral of K_j(x) / (K1 I*) dx in closed form.
-  const plant_sim::LogProfile log({4.0, 22.0, 35.0, 1.0, {}, {}}, kKappa);
+  const plant_sim::LogProfile log({4.0, 22.0, 35.0, 1.0, {}, {}, 1.0, {}, {}, {}}, kKappa);
   const RunLimits no_entry{8.0, 0.0, 200.0, 17.9};
   const double kj0 = kKappa * 22.0;
   const double kj1 = kKappa * 35.0;

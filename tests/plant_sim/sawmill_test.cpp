@@ -15,7 +15,7 @@ using plant_sim::Scenario;
 Scenario uniform_log(double diameter_cm, double noise_a = 0.0, std::uint64_t seed = 1) {
   Scenario s;
   s.name = "uniform";
-  s.log = {4.0, diameter_cm, diameter_cm, 1.0, {}, {}};
+  s.log = {4.0, diameter_cm, diameter_cm, 1.0, {}, {}, 1.0, {}, {}, {}};
   s.saw = {17.9, 18.0, 0.001196, 0.15};
   s.sensors = {noise_a, seed};
   return s;

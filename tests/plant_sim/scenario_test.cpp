@@ -131,6 +131,53 @@ const Mutation kMutations[] = {
      [](J& j) {
        j["expected_faults"] = {"saw_jam", 3};
      }},
+    {"log.ovality", [](J& j) { j["log"]["ovality"] = 3.0; }},
+    {"log.radial_hardness[1].at_share",
+     [](J& j) {
+       j["log"]["radial_hardness"] = {{0.5, 1.0}, {0.5, 1.2}};
+     }},
+    {"log.radial_hardness[0].at_share",
+     [](J& j) {
+       j["log"]["radial_hardness"] = {{1.5, 1.0}};
+     }},
+    {"log.whorls[0].branches",
+     [](J& j) {
+       j["log"]["whorls"] = {{{"at_m", 1.0}}};
+     }},
+    {"log.whorls[0].branches[0].rise_deg",
+     [](J& j) {
+       j["log"]["whorls"] = {{{"at_m", 1.0},
+                              {"branches",
+                               {{{"azimuth_deg", 0.0},
+                                 {"rise_deg", 90.0},
+                                 {"diameter_cm", 4.0},
+                                 {"hardness", 2.0}}}}}};
+     }},
+    {"log.whorls[0].branches[0].colour",
+     [](J& j) {
+       j["log"]["whorls"] = {{{"at_m", 1.0},
+                              {"branches",
+                               {{{"azimuth_deg", 0.0},
+                                 {"rise_deg", 30.0},
+                                 {"diameter_cm", 4.0},
+                                 {"hardness", 2.0},
+                                 {"colour", "red"}}}}}};
+     }},
+    {"log.setworks.kerf_cm",
+     [](J& j) {
+       j["log"]["setworks"] = {{"first_offset_cm", 5.0}, {"boards_cm", {5.0}}};
+     }},
+    {"log.setworks.first_offset_cm",
+     [](J& j) {
+       j["log"]["setworks"] = {{"first_offset_cm", 30.0}, {"boards_cm", {5.0}}, {"kerf_cm", 0.4}};
+     }},
+    // The paper's log is 35 cm at its thick end: a third 10 cm board would put the plane
+    // 20.8 cm behind the pith, past the bark.
+    {"log.setworks.boards_cm[2]",
+     [](J& j) {
+       j["log"]["setworks"] = {
+           {"first_offset_cm", 10.0}, {"boards_cm", {10.0, 10.0, 10.0}}, {"kerf_cm", 0.4}};
+     }},
     {"(top level)", [](J& j) { j = J::array(); }},
 };
 
@@ -151,6 +198,26 @@ TEST(ScenarioLoader, OptionalFieldsAreOptionalAndProfilesLoad) {
   const auto provoking = plant_sim::parse_scenario(j.dump());
   ASSERT_TRUE(provoking.scenario) << provoking.error;
   EXPECT_EQ(provoking.scenario->expected_faults, std::vector<std::string>{"saw_jam"});
+}
+
+// The named whole log: every key of the whole log, and its passes.
+TEST(ScenarioLoader, AWholeLogLoadsWithItsPasses) {
+  const auto load = plant_sim::load_scenario_file(std::string(SAW_SOURCE_DIR) +
+                                                  "/tools/scenarios/whorled-log.json");
+  ASSERT_TRUE(load.scenario) << load.error;
+  const plant_sim::LogSpec& log = load.scenario->log;
+  EXPECT_DOUBLE_EQ(log.ovality, 1.05);
+  EXPECT_EQ(log.radial_hardness.size(), 4U);
+  ASSERT_EQ(log.whorls.size(), 4U);
+  EXPECT_EQ(log.whorls[0].branches.size(), 5U);
+  ASSERT_TRUE(log.setworks);
+  EXPECT_EQ(log.setworks->boards_cm.size(), 5U);
+  EXPECT_DOUBLE_EQ(log.setworks->kerf_cm, 0.4);
+  EXPECT_FALSE(log.single_pass_law());
+  EXPECT_TRUE(paper_json().is_object());
+  const auto paper = plant_sim::load_scenario_file(kProjectScenario);
+  ASSERT_TRUE(paper.scenario);
+  EXPECT_TRUE(paper.scenario->log.single_pass_law()) << "a single-pass scenario stays one";
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ using hal::State;
 plant_sim::Scenario quiet_scenario() {
   plant_sim::Scenario s;
   s.name = "quiet";
-  s.log = {4.0, 30.0, 30.0, 1.0, {}, {}};
+  s.log = {4.0, 30.0, 30.0, 1.0, {}, {}, 1.0, {}, {}, {}};
   s.saw = {17.9, 18.0, 0.001196, 0.15};
   s.sensors = {0.0, 1};
   s.sensors.current_transducer = plant_sim::CurrentTransducer::ideal;

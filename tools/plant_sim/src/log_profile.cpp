@@ -4,10 +4,68 @@
 #include <cmath>
 #include <numbers>
 
-namespace plant_sim {
+#include "plant_sim/held_linear.hpp"
+#include "plant_sim/stem.hpp"
 
-LogProfile::LogProfile(const LogSpec& log, double load_coefficient_a_per_rpm_cm)
-    : log_(log), kappa_(load_coefficient_a_per_rpm_cm) {}
+namespace plant_sim {
+namespace {
+
+constexpr double kTableStepM = 1e-3;
+
+}  // namespace
+
+LogProfile::LogProfile(const LogSpec& log, double load_coefficient_a_per_rpm_cm, std::size_t pass)
+    : log_(log), kappa_(load_coefficient_a_per_rpm_cm), pass_(std::min(pass, passes(log) - 1)) {
+  if (!log_.single_pass_law()) {
+    tabulate();
+  }
+}
+
+std::size_t LogProfile::passes(const LogSpec& log) {
+  return pass_offsets_cm(log).size();
+}
+
+// The cut's effective height, and the wood's alone, every millimetre; the axial factors
+// (profile, knots) multiply them exactly where asked.
+void LogProfile::tabulate() {
+  const std::vector<double> offsets = pass_offsets_cm(log_);
+  offset_cm_ = offsets[pass_];
+  previous_offset_cm_ = pass_ > 0 ? offsets[pass_ - 1] : 1e9;
+  const auto steps = static_cast<std::size_t>(std::ceil(log_.length_m / kTableStepM));
+  step_m_ = log_.length_m / static_cast<double>(steps);
+  const std::vector<BranchCrossing> crossings = branch_crossings(log_, offset_cm_);
+  for (const BranchCrossing& k : crossings) {
+    crossing_edges_m_.push_back(k.at_m - k.half_length_m);
+    crossing_edges_m_.push_back(k.at_m + k.half_length_m);
+  }
+  kj_.resize(steps + 1);
+  wood_kj_.resize(steps + 1);
+  for (std::size_t i = 0; i <= steps; ++i) {
+    const double x = static_cast<double>(i) * step_m_;
+    const Section c = section_at(log_, x);
+    const double wood_cm = hardness_height_cm(log_, c, offset_cm_);
+    const double half = half_chord_cm(c, offset_cm_);
+    double knots_cm = 0.0;
+    for (const BranchCrossing& k : crossings) {
+      if (std::abs(x - k.at_m) <= k.half_length_m) {
+        knots_cm += k.extra_hardness * crossing_height_cm(k, x, half);
+      }
+    }
+    wood_kj_[i] = wood_cm;
+    kj_[i] = std::max(0.0, wood_cm + knots_cm);
+  }
+}
+
+double LogProfile::table_at(const std::vector<double>& table, double x_m) const {
+  const double at = std::clamp(x_m, 0.0, log_.length_m) / step_m_;
+  const auto i = std::min(static_cast<std::size_t>(at), table.size() - 2);
+  const double t = at - static_cast<double>(i);
+  return table[i] + t * (table[i + 1] - table[i]);
+}
+
+double LogProfile::cut_height_cm(double x_m) const {
+  return step_m_ > 0.0 ? 2.0 * half_chord_cm(section_at(log_, x_m), offset_cm_) : diameter_cm(x_m);
+}
 
 double LogProfile::diameter_cm(double x_m) const {
   const double x = std::clamp(x_m, 0.0, log_.length_m);
@@ -15,22 +73,8 @@ double LogProfile::diameter_cm(double x_m) const {
          (log_.exit_diameter_cm - log_.entry_diameter_cm) * x / log_.length_m;
 }
 
-// Linear between points, held constant beyond the ends.
 double LogProfile::profile_factor(double x_m) const {
-  const auto& p = log_.hardness_profile;
-  if (p.empty()) {
-    return 1.0;
-  }
-  if (x_m <= p.front().at_m) {
-    return p.front().factor;
-  }
-  for (std::size_t i = 1; i < p.size(); ++i) {
-    if (x_m <= p[i].at_m) {
-      const double t = (x_m - p[i - 1].at_m) / (p[i].at_m - p[i - 1].at_m);
-      return p[i - 1].factor + t * (p[i].factor - p[i - 1].factor);
-    }
-  }
-  return p.back().factor;
+  return held_linear(log_.hardness_profile, &HardnessPoint::at_m, x_m);
 }
 
 double LogProfile::knot_factor(double x_m) const {
@@ -51,13 +95,16 @@ double LogProfile::kj_a_per_rpm(double x_m) const {
   if (!in_wood(x_m)) {
     return 0.0;
   }
-  return kappa_ * hardness(x_m) * diameter_cm(x_m);
+  const double height_cm = step_m_ > 0.0 ? table_at(kj_, x_m) : diameter_cm(x_m);
+  return kappa_ * hardness(x_m) * height_cm;
 }
 
 double LogProfile::max_kj_a_per_rpm(bool with_knots) const {
   const auto kj = [&](double x) {
     const double h = log_.hardness * profile_factor(x) * (with_knots ? knot_factor(x) : 1.0);
-    return kappa_ * h * diameter_cm(x);
+    const double height_cm =
+        step_m_ > 0.0 ? table_at(with_knots ? kj_ : wood_kj_, x) : diameter_cm(x);
+    return kappa_ * h * height_cm;
   };
   double best = std::max(kj(0.0), kj(log_.length_m));
   const int steps = static_cast<int>(std::ceil(log_.length_m / 1e-3));
@@ -87,12 +134,25 @@ std::vector<double> LogProfile::breakpoints_m() const {
   for (const HardnessPoint& p : log_.hardness_profile) {
     add(p.at_m);
   }
+  for (const double edge : crossing_edges_m_) {
+    add(edge);
+  }
   std::sort(x.begin(), x.end());
   x.erase(std::unique(x.begin(), x.end()), x.end());
   return x;
 }
 
 double LogProfile::volume_m3() const {
+  if (step_m_ > 0.0) {
+    // What the passes before have left: the section on the carriage's side of their plane.
+    double cm2_m = 0.0;
+    const auto steps = kj_.size() - 1;
+    for (std::size_t i = 0; i < steps; ++i) {
+      const double x = (static_cast<double>(i) + 0.5) * step_m_;
+      cm2_m += area_below_cm2(section_at(log_, x), previous_offset_cm_) * step_m_;
+    }
+    return cm2_m * 1e-4;
+  }
   const double r1 = log_.entry_diameter_cm / 200.0;
   const double r2 = log_.exit_diameter_cm / 200.0;
   return std::numbers::pi * log_.length_m * (r1 * r1 + r1 * r2 + r2 * r2) / 3.0;

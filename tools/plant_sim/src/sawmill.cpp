@@ -46,6 +46,12 @@ void Sawmill::load_log(const LogSpec& log) {
                     log_.volume_m3() * config_.drive.carriage.wood_density_kg_m3;
 }
 
+void Sawmill::set_pass(std::size_t pass) {
+  log_ = LogProfile(scenario_.log, scenario_.saw.load_coefficient_a_per_rpm_cm, pass);
+  moving_mass_kg_ = config_.drive.carriage.carriage_mass_kg +
+                    log_.volume_m3() * config_.drive.carriage.wood_density_kg_m3;
+}
+
 // The select relay: the computer's reference and direction, or the analog backup's.
 DriveTerminals Sawmill::terminals() {
   const CarriageGeometry& g = config_.geometry;

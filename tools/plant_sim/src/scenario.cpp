@@ -1,6 +1,7 @@
 #include "plant_sim/scenario.hpp"
 
 #include "plant_sim/saw_load.hpp"
+#include "scenario_json.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -14,136 +15,7 @@ namespace plant_sim {
 namespace {
 
 using nlohmann::json;
-
-// Thrown inside the loader only, and turned into ScenarioLoad::error at its boundary.
-struct ScenarioError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-[[noreturn]] void fail(const std::string& key, const std::string& what) {
-  throw ScenarioError(key + ": " + what);
-}
-
-std::string format_number(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
-void reject_unknown_keys(const json& object, const std::string& path,
-                         std::initializer_list<const char*> known) {
-  for (const auto& item : object.items()) {
-    bool found = false;
-    for (const char* k : known) {
-      found = found || item.key() == k;
-    }
-    if (!found) {
-      fail(path.empty() ? item.key() : path + "." + item.key(), "unknown key");
-    }
-  }
-}
-
-const json& member(const json& object, const std::string& path, const char* key) {
-  const std::string name = path.empty() ? key : path + "." + key;
-  if (!object.contains(key)) {
-    fail(name, "missing");
-  }
-  return object.at(key);
-}
-
-const json& object_at(const json& parent, const std::string& path, const char* key) {
-  const json& value = member(parent, path, key);
-  if (!value.is_object()) {
-    fail(path.empty() ? key : path + "." + key, "must be an object");
-  }
-  return value;
-}
-
-// A finite number in [low, high] (or (low, high] when low_open).
-double number(const json& value, const std::string& key, double low, double high,
-              bool low_open = false) {
-  if (!value.is_number()) {
-    fail(key, "must be a number");
-  }
-  const double v = value.get<double>();
-  const bool below = low_open ? !(v > low) : !(v >= low);
-  if (!std::isfinite(v) || below || v > high) {
-    fail(key, "must be in " + std::string(low_open ? "(" : "[") + format_number(low) + ", " +
-                  format_number(high) + "], got " + format_number(v));
-  }
-  return v;
-}
-
-double number_at(const json& parent, const std::string& path, const char* key, double low,
-                 double high, bool low_open = false) {
-  return number(member(parent, path, key), path + "." + key, low, high, low_open);
-}
-
-std::string text_at(const json& parent, const char* key, bool required) {
-  if (!parent.contains(key)) {
-    if (required) {
-      fail(key, "missing");
-    }
-    return {};
-  }
-  const json& value = parent.at(key);
-  if (!value.is_string() || (required && value.get<std::string>().empty())) {
-    fail(key, required ? "must be a non-empty string" : "must be a string");
-  }
-  return value.get<std::string>();
-}
-
-constexpr double kMaxFactor = 10.0;
-
-std::vector<HardnessPoint> hardness_profile(const json& log, double length_m) {
-  std::vector<HardnessPoint> points;
-  if (!log.contains("hardness_profile")) {
-    return points;
-  }
-  const json& list = log.at("hardness_profile");
-  if (!list.is_array() || list.empty()) {
-    fail("log.hardness_profile", "must be a non-empty list of [at_m, factor] points");
-  }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string key = "log.hardness_profile[" + std::to_string(i) + "]";
-    const json& point = list.at(i);
-    if (!point.is_array() || point.size() != 2) {
-      fail(key, "must be a pair [at_m, factor]");
-    }
-    const double at = number(point.at(0), key + ".at_m", 0.0, length_m);
-    const double factor = number(point.at(1), key + ".factor", 0.0, kMaxFactor, true);
-    if (!points.empty() && !(at > points.back().at_m)) {
-      fail(key + ".at_m", "must be greater than the previous point's");
-    }
-    points.push_back({at, factor});
-  }
-  return points;
-}
-
-std::vector<Knot> knots(const json& log, double length_m) {
-  std::vector<Knot> out;
-  if (!log.contains("knots")) {
-    return out;
-  }
-  const json& list = log.at("knots");
-  if (!list.is_array()) {
-    fail("log.knots", "must be a list");
-  }
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string key = "log.knots[" + std::to_string(i) + "]";
-    const json& knot = list.at(i);
-    if (!knot.is_object()) {
-      fail(key, "must be an object");
-    }
-    reject_unknown_keys(knot, key, {"at_m", "length_m", "hardness"});
-    Knot k{};
-    k.at_m = number_at(knot, key, "at_m", 0.0, length_m);
-    k.length_m = number_at(knot, key, "length_m", 0.0, length_m - k.at_m, true);
-    k.hardness = number_at(knot, key, "hardness", 0.0, kMaxFactor, true);
-    out.push_back(k);
-  }
-  return out;
-}
+using namespace scenario_json;
 
 std::vector<std::string> expected_faults(const json& root) {
   std::vector<std::string> names;
@@ -161,12 +33,6 @@ std::vector<std::string> expected_faults(const json& root) {
     names.push_back(list[i].get<std::string>());
   }
   return names;
-}
-
-// An optional number: the default when absent.
-double optional_number(const json& parent, const std::string& path, const char* key,
-                       double fallback, double low, double high, bool low_open = false) {
-  return parent.contains(key) ? number_at(parent, path, key, low, high, low_open) : fallback;
 }
 
 // An optional word out of a list; its index, or fallback when absent.
@@ -232,15 +98,17 @@ Scenario parse(const json& root) {
   s.description = text_at(root, "description", false);
 
   const json& log = object_at(root, "", "log");
-  reject_unknown_keys(log, "log",
-                      {"length_m", "entry_diameter_cm", "exit_diameter_cm", "hardness",
-                       "hardness_profile", "knots"});
+  reject_unknown_keys(
+      log, "log",
+      {"length_m", "entry_diameter_cm", "exit_diameter_cm", "hardness", "hardness_profile", "knots",
+       "ovality", "radial_hardness", "whorls", "setworks"});
   s.log.length_m = number_at(log, "log", "length_m", 0.0, kMaxLogLengthM, true);
   s.log.entry_diameter_cm = number_at(log, "log", "entry_diameter_cm", 5.0, 120.0);
   s.log.exit_diameter_cm = number_at(log, "log", "exit_diameter_cm", 5.0, 120.0);
   s.log.hardness = number_at(log, "log", "hardness", 0.0, kMaxFactor, true);
   s.log.hardness_profile = hardness_profile(log, s.log.length_m);
   s.log.knots = knots(log, s.log.length_m);
+  whole_log(log, s.log);
 
   const json& saw = object_at(root, "", "saw");
   reject_unknown_keys(saw, "saw",

@@ -52,7 +52,8 @@ bool parse_controllers(const std::string& text, std::vector<Controller>& out, st
 bool takes_value(const std::string& a) {
   return a == "--scenario" || a == "--controller" || a == "--out" || a == "--target" ||
          a == "--set" || a == "--population" || a == "--seed" || a == "--threads" ||
-         a == "--image" || a == "--icount-shift" || a == "--spread" || a == "--logs";
+         a == "--image" || a == "--icount-shift" || a == "--spread" || a == "--logs" ||
+         a == "--passes";
 }
 
 // What the options said that Options does not keep but the checks after them need.
@@ -107,6 +108,11 @@ std::optional<std::string> take_value(const std::string& a, const std::string& v
     }
     o.log_features = v == "mill";
     given.have_logs = true;
+  } else if (a == "--passes") {
+    if (v != "all" && v != "first") {
+      return "--passes wants all or first, got '" + v + "'";
+    }
+    o.all_passes = v == "all";
   } else if (a == "--seed") {
     if (!parse_unsigned(v, o.seed)) {
       return "--seed wants a non-negative whole number, got '" + v + "'";
@@ -142,6 +148,9 @@ std::optional<std::string> check_together(Options& o, const Given& given) {
     if (o.target != "host") {
       return "a population runs on the host target (--target qemu takes a --scenario)";
     }
+    if (o.all_passes) {
+      return "--passes is for a --scenario";
+    }
   } else {
     if (o.scenario_path.empty()) {
       return "--scenario is required (or --population)";
@@ -158,6 +167,9 @@ std::optional<std::string> check_together(Options& o, const Given& given) {
     if (given.have_logs) {
       return "--logs is for --population; a scenario describes its own log";
     }
+    if (o.all_passes && o.controllers.front() == Controller::constant_feed) {
+      return "--passes all does not take constant-feed: its feed is searched over whole runs";
+    }
   }
   if (o.target != "qemu" && !o.image.empty()) {
     return "--image is for --target qemu";
@@ -170,6 +182,7 @@ std::optional<std::string> check_together(Options& o, const Given& given) {
 const char* usage_text() {
   return "usage: saw-bench --scenario FILE.json --controller C --out DIR [--target host|qemu]\n"
          "                 [--image PIL.elf] [--icount-shift N] [--no-plot] [--set name=value]...\n"
+         "                 [--passes first|all]\n"
          "       saw-bench --population N --seed S --controller C[,C...]|all --out DIR\n"
          "                 [--threads T] [--spread none|mill] [--logs mill|knots]\n"
          "                 [--set name=value]...\n"
@@ -178,6 +191,8 @@ const char* usage_text() {
          "  --logs knots draws scattered knots only, without the default's hardness profiles\n"
          "    and whorls\n"
          "  --set sends 'SET name value' over the operator link after the controller's setup\n"
+         "  --passes all cuts every pass of a whole log's setworks, NEXT between them (the\n"
+         "    default, first, cuts its first pass only)\n"
          "  --target qemu runs the mps2-an386 PIL image (default: the cortex-m4 preset's)\n"
          "    under qemu-system-arm in lockstep, -icount shift=N (default 6)\n"
          "exit status: 0 ok, 2 usage or malformed scenario, 3 run failed (docs/bench.md);\n"

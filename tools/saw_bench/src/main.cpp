@@ -10,6 +10,7 @@
 
 #include "bench/cli.hpp"
 #include "bench/outputs.hpp"
+#include "bench/passes.hpp"
 #include "bench/population.hpp"
 
 namespace {
@@ -49,6 +50,39 @@ void print_run(const plant_sim::Scenario& s, bench::Controller c, const bench::R
   }
 }
 
+// Every pass of the log: each pass's line, then the whole log's.
+int run_breakdown(const bench::Options& o, const plant_sim::Scenario& s, bench::Controller c,
+                  const bench::Target& target) {
+  const std::vector<bench::RunResult> passes = bench::run_passes(s, c, true, o.settings, target);
+  if (!passes.front().error.empty()) {
+    std::cerr << "saw-bench: run failed: " << passes.front().error << '\n';
+  }
+  const std::string written =
+      bench::write_breakdown_outputs(passes, s, c, o.target, o.out_dir, o.plot);
+  for (std::size_t k = 0; k < passes.size(); ++k) {
+    if (!passes[k].trace.empty()) {
+      std::cout << "pass " << k + 1 << ": ";
+      print_run(s, c, passes[k]);
+    }
+  }
+  const bench::Breakdown b = bench::breakdown(passes, s);
+  std::cout << std::fixed << std::setprecision(3) << s.name << " whole log: " << b.passes_cut
+            << " of " << b.passes_planned << " passes, throughput " << b.throughput_ratio
+            << " (floor " << b.floor_throughput_ratio << "), peak " << std::setprecision(2)
+            << b.current_peak_a << " A (floor " << b.floor_peak_a << "), overcurrent "
+            << std::setprecision(3) << b.overcurrent_a_s << " A s (floor "
+            << b.floor_overcurrent_a_s << "), faults " << b.faults.size() << '\n';
+  if (!written.empty()) {
+    std::cerr << "saw-bench: " << written << '\n';
+    return kExitRunFailed;
+  }
+  if (const std::string why = bench::breakdown_verdict(passes, s); !why.empty()) {
+    std::cerr << "saw-bench: run failed: " << why << '\n';
+    return kExitRunFailed;
+  }
+  return kExitOk;
+}
+
 int run_single(const bench::Options& o) {
   const auto load = plant_sim::load_scenario_file(o.scenario_path);
   if (!load.scenario) {
@@ -66,6 +100,9 @@ int run_single(const bench::Options& o) {
   target.qemu = o.target == "qemu";
   target.qemu_options.image = o.image.empty() ? bench::default_pil_image() : o.image;
   target.qemu_options.icount_shift = o.icount_shift;
+  if (o.all_passes) {
+    return run_breakdown(o, s, c, target);
+  }
   const bench::RunResult r = bench::run_scenario(s, c, true, o.settings, target);
   // Why a run could not happen comes first, before anything that follows from it.
   if (!r.error.empty()) {

@@ -361,14 +361,16 @@ void add_floors(const plant_sim::Sawmill& plant, const plant_sim::LogProfile& lo
 }
 
 // From START to the return after the tail stop, within a generous budget.
-void cut_the_log(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, RunResult& r) {
+// `start` is START for a log's first pass, NEXT for each after it.
+void cut_the_log(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, RunResult& r,
+                 const std::string& start = "START") {
   std::vector<Sample> samples;
   samples.reserve(static_cast<std::size_t>(60000));
   double kj_estimate = 0.0;
   const double start_s = saw.plant().truth().time_s;
   saw.on_step([&] { record_step(saw, gain, keep_trace, r, samples, kj_estimate); });
-  if (saw.command("START") != "OK") {
-    r.error = "START was refused";
+  if (saw.command(start) != "OK") {
+    r.error = start + " was refused";
     return;
   }
   // Four times the physical limit, plus the approach and the return.
@@ -412,6 +414,39 @@ RunResult run_on(rig::VirtualSaw& saw, const plant_sim::Scenario& scenario, Cont
   }
   r.link_log = saw.link_log();
   return r;
+}
+
+// Every pass of a whole log, one after the other as a mill cuts them: after each return
+// the setworks moves the log to the next plane and the bench sends NEXT. A pass that
+// does not come back ends the breakdown.
+std::vector<RunResult> run_passes_on(rig::VirtualSaw& saw, const plant_sim::Scenario& scenario,
+                                     Controller controller, bool keep_trace,
+                                     const std::vector<std::string>& settings) {
+  std::vector<RunResult> passes(1);
+  saw.keep_telemetry(false);
+  saw.keep_link_log(keep_trace);
+  std::optional<TrueGain> gain;
+  if (!set_up(saw, scenario, controller, settings, {}, passes[0], gain)) {
+    passes[0].link_log = saw.link_log();
+    return passes;
+  }
+  const auto timed_cut = [&](RunResult& r, const std::string& start) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    cut_the_log(saw, *gain, keep_trace, r, start);
+    r.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  timed_cut(passes[0], "START");
+  const std::size_t count = plant_sim::LogProfile::passes(scenario.log);
+  for (std::size_t k = 1; k < count && completed_without_stop(passes.back()); ++k) {
+    saw.plant().set_pass(k);
+    RunResult next;
+    next.limits = passes.front().limits;
+    timed_cut(next, "NEXT");
+    passes.push_back(std::move(next));
+  }
+  passes.back().link_log = saw.link_log();
+  return passes;
 }
 
 // One run on the target: a fresh firmware, booted, set up, and the log cut.
@@ -500,6 +535,17 @@ RunResult run_constant_feed(const plant_sim::Scenario& scenario, bool keep_trace
 }
 
 }  // namespace
+
+std::vector<RunResult> run_passes(const plant_sim::Scenario& scenario, Controller controller,
+                                  bool keep_trace, const std::vector<std::string>& settings,
+                                  const Target& target) {
+  if (!target.qemu) {
+    rig::SimulatedSaw saw(scenario);
+    return run_passes_on(saw, scenario, controller, keep_trace, settings);
+  }
+  QemuSaw saw(scenario, {}, target.qemu_options);
+  return run_passes_on(saw, scenario, controller, keep_trace, settings);
+}
 
 bool completed_without_stop(const RunResult& r) {
   return r.error.empty() && r.returned && !r.stopping_fault;

@@ -100,6 +100,9 @@ class Sawmill {
   // The operator rolls a new log onto the carriage (between cycles, at loading): its
   // profile and its mass replace the old one's.
   void load_log(const LogSpec& log);
+  // The setworks moves the log to the plane of pass `pass` (LogProfile): what the carriage
+  // carries, and so its moving mass, is what the passes before have left.
+  void set_pass(std::size_t pass);
 
   void step();  // one fixed step of kStepS
   std::uint64_t step_index() const { return step_; }

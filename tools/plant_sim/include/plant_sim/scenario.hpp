@@ -21,13 +21,53 @@ struct HardnessPoint {
   double factor;
 };
 
+// The whole log (tools/scenarios/README.md, "The whole log"): optional, and absent in a
+// single-pass scenario, whose one cut runs through the pith over the full diameter.
+
+// A point of the hardness across the stem: at `at_share` of the way from the pith to the
+// bark (an ellipse's normalised radius), the wood is `factor` times as hard.
+struct RadialPoint {
+  double at_share;
+  double factor;
+};
+
+// One branch of a whorl: a cylinder from the pith to the bark.
+struct Branch {
+  double azimuth_deg;  // around the stem, from the blade's side (+y) towards the top (+z)
+  double rise_deg;     // out of the cross-section towards the exit face (+x), or back (-)
+  double diameter_cm;
+  double hardness;  // the knot's wood against clear wood's 1
+};
+
+struct Whorl {
+  double at_m;  // where its branches leave the pith
+  std::vector<Branch> branches;
+};
+
+// The carriage's setworks: the first cutting plane `first_offset_cm` from the pith on the
+// blade's side, and each board's thickness and the kerf moving the next one closer.
+struct Setworks {
+  double first_offset_cm;
+  std::vector<double> boards_cm;
+  double kerf_cm;
+};
+
 struct LogSpec {
   double length_m;
-  double entry_diameter_cm;
+  double entry_diameter_cm;  // across the setworks' travel (y); the stem is `ovality` as tall
   double exit_diameter_cm;
   double hardness;
   std::vector<HardnessPoint> hardness_profile;  // optional; empty means 1 everywhere
-  std::vector<Knot> knots;
+  std::vector<Knot> knots;                      // over the whole height of every cut
+  double ovality = 1.0;                         // height (z) over width (y)
+  std::vector<RadialPoint> radial_hardness;     // optional; empty means 1 everywhere
+  std::vector<Whorl> whorls;
+  std::optional<Setworks> setworks;  // absent: one cut through the pith
+
+  // Only the single-pass law's keys: the cut through the pith, full height, knots across it.
+  bool single_pass_law() const {
+    return ovality == 1.0 && radial_hardness.empty() && whorls.empty() && !setworks;
+  }
 };
 
 // How the saw's current comes about: the induction motor on its wheels (the default), or

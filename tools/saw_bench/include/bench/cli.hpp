@@ -29,6 +29,7 @@ struct Options {
   std::string image;            // qemu: the PIL image; empty for the default
   int icount_shift = 6;         // qemu: -icount shift
   bool plot = true;
+  bool all_passes = false;  // --passes all: every pass of a whole log's setworks
   // Extra operator-link lines from --set name=value, sent after the controller's own.
   std::vector<std::string> settings;
   int population = 0;  // logs

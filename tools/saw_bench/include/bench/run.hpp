@@ -116,4 +116,13 @@ RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controlle
                        bool keep_trace = true, const std::vector<std::string>& settings = {},
                        const Target& target = {});
 
+// Every pass of the scenario's log (one for a single-pass scenario), the firmware set up
+// once and each pass after the first started with NEXT from the setworks' new plane; up to
+// the first pass that did not come back. The last pass's result holds the link log. Not
+// for the constant-feed controller, whose feed is searched over whole runs.
+std::vector<RunResult> run_passes(const plant_sim::Scenario& scenario, Controller controller,
+                                  bool keep_trace = true,
+                                  const std::vector<std::string>& settings = {},
+                                  const Target& target = {});
+
 }  // namespace bench

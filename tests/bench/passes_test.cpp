@@ -1,0 +1,78 @@
+// A whole log cut pass after pass (bench/passes.hpp): each pass runs on its own plane's
+// cut, NEXT between them, and the whole log's figures are the passes' taken together.
+#include "bench/passes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "bench/metrics.hpp"
+#include "bench/outputs.hpp"
+#include "plant_sim/log_profile.hpp"
+
+namespace {
+
+plant_sim::Scenario scenario(const char* name) {
+  const auto load = plant_sim::load_scenario_file(std::string(SAW_SOURCE_DIR) +
+                                                  "/tools/scenarios/" + name + ".json");
+  EXPECT_TRUE(load.scenario) << load.error;
+  return *load.scenario;
+}
+
+TEST(WholeLog, EveryPassIsCutOnItsOwnPlane) {
+  const plant_sim::Scenario s = scenario("whorled-log");
+  const auto passes = bench::run_passes(s, bench::Controller::self_tuning, false);
+  ASSERT_EQ(passes.size(), plant_sim::LogProfile::passes(s.log));
+  for (std::size_t k = 0; k < passes.size(); ++k) {
+    EXPECT_EQ(bench::verdict(passes[k], s), "") << "pass " << k + 1;
+    const plant_sim::LogProfile cut(s.log, s.saw.load_coefficient_a_per_rpm_cm, k);
+    // The oracle of the pass is that plane's: the plant cut it.
+    EXPECT_NEAR(passes[k].metrics.oracle_cut_time_s,
+                bench::oracle_cut_time_s(cut, passes[k].limits), 1e-9)
+        << "pass " << k + 1;
+    EXPECT_TRUE(passes[k].floor_computed);
+  }
+  EXPECT_EQ(bench::breakdown_verdict(passes, s), "");
+  const bench::Breakdown b = bench::breakdown(passes, s);
+  EXPECT_TRUE(b.completed);
+  double cut_s = 0.0;
+  double oracle_s = 0.0;
+  double peak_a = 0.0;
+  for (const auto& r : passes) {
+    cut_s += r.metrics.cut_time_s;
+    oracle_s += r.metrics.oracle_cut_time_s;
+    peak_a = std::max(peak_a, r.metrics.current_peak_a);
+  }
+  EXPECT_DOUBLE_EQ(b.cut_time_s, cut_s);
+  EXPECT_DOUBLE_EQ(b.throughput_ratio, oracle_s / cut_s);
+  EXPECT_DOUBLE_EQ(b.current_peak_a, peak_a);
+  EXPECT_GT(b.throughput_ratio, 0.9);
+}
+
+// A single-pass scenario is a breakdown of one pass: the same run as run_scenario's.
+TEST(WholeLog, ASinglePassScenarioIsOnePass) {
+  const plant_sim::Scenario s = scenario("paper-fig6");
+  const auto passes = bench::run_passes(s, bench::Controller::self_tuning, false);
+  ASSERT_EQ(passes.size(), 1U);
+  const bench::RunResult one = bench::run_scenario(s, bench::Controller::self_tuning, false);
+  EXPECT_DOUBLE_EQ(passes[0].metrics.throughput_ratio, one.metrics.throughput_ratio);
+  EXPECT_DOUBLE_EQ(passes[0].metrics.overcurrent_a_s, one.metrics.overcurrent_a_s);
+  EXPECT_TRUE(bench::breakdown(passes, s).completed);
+}
+
+// A breakdown that stops short says which pass and how many were cut.
+TEST(WholeLog, ABreakdownCutShortFails) {
+  const plant_sim::Scenario s = scenario("whorled-log");
+  std::vector<bench::RunResult> passes(2);
+  for (auto& r : passes) {
+    r.returned = true;
+    r.metrics.cut_complete = true;
+  }
+  EXPECT_FALSE(bench::breakdown(passes, s).completed);
+  EXPECT_NE(bench::breakdown_verdict(passes, s).find("only 2 of 6 passes"), std::string::npos);
+  passes[1].returned = false;
+  EXPECT_EQ(bench::breakdown_verdict(passes, s).rfind("pass 2: ", 0), 0U);
+}
+
+}  // namespace
