@@ -171,12 +171,16 @@ const Mutation kMutations[] = {
      [](J& j) {
        j["log"]["setworks"] = {{"first_offset_cm", 30.0}, {"boards_cm", {5.0}}, {"kerf_cm", 0.4}};
      }},
-    // The paper's log is 35 cm at its thick end: a third 10 cm board would put the plane
-    // 20.8 cm behind the pith, past the bark.
+    // The paper's log is 22 cm at its thin end: a third 10 cm board would put the plane
+    // 21.2 cm behind the pith, past the bark there.
     {"log.setworks.boards_cm[2]",
      [](J& j) {
        j["log"]["setworks"] = {
            {"first_offset_cm", 10.0}, {"boards_cm", {10.0, 10.0, 10.0}}, {"kerf_cm", 0.4}};
+     }},
+    {"log.setworks.first_offset_cm",
+     [](J& j) {
+       j["log"]["setworks"] = {{"first_offset_cm", 11.5}, {"boards_cm", {5.0}}, {"kerf_cm", 0.4}};
      }},
     {"(top level)", [](J& j) { j = J::array(); }},
 };

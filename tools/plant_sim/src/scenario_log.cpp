@@ -1,5 +1,7 @@
 // The scenario's log: its axial hardness (profile, knots) and the whole log's keys, the
 // stem's shape, the hardness across it, its whorls and the setworks (stem.hpp).
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -86,8 +88,9 @@ std::vector<Whorl> whorls(const json& log, double length_m) {
   return out;
 }
 
-// Every pass's plane must cut the stem somewhere: a setworks that runs past the log
-// would cut air.
+// Every pass's plane must cut the stem over the log's whole length: a pass that starts or
+// ends in air (a short slab) is not modelled, and a setworks that runs past the log would
+// cut nothing.
 Setworks setworks(const json& log, const LogSpec& spec) {
   const json& j = log.at("setworks");
   if (!j.is_object()) {
@@ -95,8 +98,16 @@ Setworks setworks(const json& log, const LogSpec& spec) {
   }
   reject_unknown_keys(j, "log.setworks", {"first_offset_cm", "boards_cm", "kerf_cm"});
   Setworks s{};
-  const double widest_cm = 0.5 * std::max(spec.entry_diameter_cm, spec.exit_diameter_cm);
-  s.first_offset_cm = number_at(j, "log.setworks", "first_offset_cm", -widest_cm, widest_cm);
+  const double narrowest_cm = 0.5 * std::min(spec.entry_diameter_cm, spec.exit_diameter_cm);
+  const auto within = [&](double offset_cm, const std::string& key) {
+    if (!(std::abs(offset_cm) < narrowest_cm)) {
+      fail(key, "puts its pass's plane " + format_number(offset_cm) +
+                    " cm from the pith, outside the log's narrower end (half-width " +
+                    format_number(narrowest_cm) + " cm)");
+    }
+  };
+  s.first_offset_cm = number_at(j, "log.setworks", "first_offset_cm", -narrowest_cm, narrowest_cm);
+  within(s.first_offset_cm, "log.setworks.first_offset_cm");
   s.kerf_cm = number_at(j, "log.setworks", "kerf_cm", 0.0, 2.0);
   const json& boards = member(j, "log.setworks", "boards_cm");
   if (!boards.is_array()) {
@@ -107,10 +118,7 @@ Setworks setworks(const json& log, const LogSpec& spec) {
     const std::string key = "log.setworks.boards_cm[" + std::to_string(i) + "]";
     s.boards_cm.push_back(number(boards.at(i), key, 0.0, 30.0, true));
     offset_cm -= s.boards_cm.back() + s.kerf_cm;
-    if (!(offset_cm > -widest_cm)) {
-      fail(key, "puts the next pass's plane beyond the log (" + format_number(offset_cm) +
-                    " cm from the pith, the log's half-width " + format_number(widest_cm) + " cm)");
-    }
+    within(offset_cm, key);
   }
   return s;
 }

@@ -1,5 +1,7 @@
 #include "bench/run.hpp"
 
+#include "run_once.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -88,10 +90,6 @@ bool parse_telemetry(const std::string& line, TraceRow& row) {
   return true;
 }
 
-// How long the constant feed may stay over the overload level [s]: the single hard trip's
-// time before the graded protection.
-constexpr double kConstantFeedOverloadS = 0.2;
-
 // The settings that make each controller, over the link as an operator would type them.
 std::vector<std::string> controller_setup(Controller c, const plant_sim::Scenario& s,
                                           double constant_feed) {
@@ -110,7 +108,7 @@ std::vector<std::string> controller_setup(Controller c, const plant_sim::Scenari
       // overload level. Under the firmware's own 4 s the search runs the motor at 1.6
       // times its rating through whole logs (docs/bench.md, "The constant feed").
       return {"SET monitor_feed_m_min " + number(constant_feed),
-              "SET overcurrent_time_s " + number(kConstantFeedOverloadS), "MONITOR ON"};
+              "SET overcurrent_time_s " + number(detail::kConstantFeedOverloadS), "MONITOR ON"};
     case Controller::paper_literal:
       // Let the erratum's small K_j through instead of clamping it at kj_min.
       return {"SET kj_min_a_per_rpm 0.0005", "SET paper_literal_model 1"};
@@ -170,6 +168,9 @@ LoopCosts summarise_costs(const TickCosts& costs, int icount_shift) {
 
 namespace {
 
+using detail::FeedChoice;
+using detail::FirmwareValues;
+
 // The firmware's load measure as it is configured: the bench judges its K_j in it.
 std::optional<identification::LoadMeasureConfig<double>> firmware_measure(rig::VirtualSaw& saw) {
   const auto measure = get_parameter(saw, "load_measure");
@@ -182,17 +183,6 @@ std::optional<identification::LoadMeasureConfig<double>> firmware_measure(rig::V
   return identification::LoadMeasureConfig<double>{
       static_cast<identification::LoadMeasure>(static_cast<int>(*measure)), *i0, *pf0, *rated};
 }
-
-// The firmware's values once every setting is in: the oracle's limits, and what the
-// constant-feed search needs.
-struct FirmwareValues {
-  RunLimits limits;
-  double min_cut_feed_m_min;
-  OvercurrentTrip trip;
-  double monitor_feed_m_min;
-  double load_time_constant_s;
-  double acceleration_m_s2;  // the carriage's, in the cut
-};
 
 std::optional<FirmwareValues> read_values(rig::VirtualSaw& saw) {
   constexpr const char* kNames[] = {
@@ -241,9 +231,6 @@ bool send_all(rig::VirtualSaw& saw, const std::vector<std::string>& lines, RunRe
   }
   return true;
 }
-
-// The constant-feed controller's feed, chosen from the firmware's values in force.
-using FeedChoice = std::function<double(const FirmwareValues&)>;
 
 // The saw's setpoint, the controller's own settings and then the caller's over the link,
 // as an operator would type them; false (and r.error) if the firmware refused one or did
@@ -449,6 +436,10 @@ std::vector<RunResult> run_passes_on(rig::VirtualSaw& saw, const plant_sim::Scen
   return passes;
 }
 
+}  // namespace
+
+namespace detail {
+
 // One run on the target: a fresh firmware, booted, set up, and the log cut.
 RunResult run_once(const plant_sim::Scenario& scenario, Controller controller, bool keep_trace,
                    const std::vector<std::string>& settings, const Target& target,
@@ -473,68 +464,7 @@ RunResult run_once(const plant_sim::Scenario& scenario, Controller controller, b
   return r;
 }
 
-// How finely the constant feed is searched [m/min].
-constexpr double kConstantFeedResolutionMMin = 0.25;
-
-bool sets_constant_feed(const std::vector<std::string>& settings) {
-  return std::any_of(settings.begin(), settings.end(), [](const std::string& line) {
-    return line.rfind("SET monitor_feed_m_min ", 0) == 0;
-  });
-}
-
-// The largest constant feed that takes the log through without a stopping fault, over
-// whole runs (docs/bench.md); the result is the run at that feed, or at the lowest feed
-// when none passes.
-RunResult run_constant_feed(const plant_sim::Scenario& scenario, bool keep_trace,
-                            const std::vector<std::string>& settings, const Target& target) {
-  const Controller c = Controller::constant_feed;
-  if (sets_constant_feed(settings)) {  // the caller's feed: nothing to search
-    return run_once(scenario, c, keep_trace, settings, target,
-                    [](const FirmwareValues& v) { return v.monitor_feed_m_min; });
-  }
-  ConstantFeedSearch stats;
-  // The first trial reports the limits in force; its feed is the guess from them.
-  RunResult trial = run_once(scenario, c, keep_trace, settings, target, [&](const auto& v) {
-    stats.low_m_min = v.min_cut_feed_m_min;
-    stats.high_m_min = v.limits.max_feed_m_min;
-    // The values are read before the controller's own settings, which hold it to the
-    // overload level for kConstantFeedOverloadS.
-    const OvercurrentTrip trip{v.trip.margin_a, kConstantFeedOverloadS};
-    const double guess =
-        constant_feed_guess_m_min(scenario.log, scenario.saw.load_coefficient_a_per_rpm_cm,
-                                  v.limits, trip, v.load_time_constant_s);
-    stats.guess_m_min = std::clamp(guess, stats.low_m_min, stats.high_m_min);
-    return stats.guess_m_min;
-  });
-  FeedSearch search(stats.low_m_min, stats.high_m_min, kConstantFeedResolutionMMin);
-  RunResult chosen;
-  for (double feed = trial.constant_feed_m_min;;) {
-    stats.sim_time_s += trial.sim_time_s;
-    stats.wall_time_s += trial.wall_time_s;
-    if (!trial.error.empty()) {  // the bench cannot run the log at all: no search
-      trial.search = stats;
-      return trial;
-    }
-    const bool passed = completed_without_stop(trial);
-    search.record(feed, passed);
-    if (passed || !search.found()) {
-      chosen = std::move(trial);
-    }
-    const std::optional<double> next = search.next();
-    if (!next) {
-      break;
-    }
-    feed = *next;
-    trial = run_once(scenario, c, keep_trace, settings, target,
-                     [feed](const FirmwareValues&) { return feed; });
-  }
-  stats.trials = search.trials();
-  stats.found = search.found();
-  chosen.search = stats;
-  return chosen;
-}
-
-}  // namespace
+}  // namespace detail
 
 std::vector<RunResult> run_passes(const plant_sim::Scenario& scenario, Controller controller,
                                   bool keep_trace, const std::vector<std::string>& settings,
@@ -554,9 +484,9 @@ bool completed_without_stop(const RunResult& r) {
 RunResult run_scenario(const plant_sim::Scenario& scenario, Controller controller, bool keep_trace,
                        const std::vector<std::string>& settings, const Target& target) {
   if (controller == Controller::constant_feed) {
-    return run_constant_feed(scenario, keep_trace, settings, target);
+    return detail::run_constant_feed(scenario, keep_trace, settings, target);
   }
-  return run_once(scenario, controller, keep_trace, settings, target, {});
+  return detail::run_once(scenario, controller, keep_trace, settings, target, {});
 }
 
 }  // namespace bench
