@@ -53,8 +53,12 @@ TEST(BenchCommandLine, AWholeLogRun) {
             std::string::npos);
   EXPECT_NE(refused({"--population", "3", "--seed", "1", "--controller", "all", "--out", "d",
                      "--passes", "all"})
-                .find("--passes is for a --scenario"),
-            std::string::npos);
+                .find("searched over whole runs"),
+            std::string::npos)
+      << "all controllers include constant-feed";
+  EXPECT_TRUE(accepted({"--population", "3", "--seed", "1", "--controller", "self-tuning,fixed-pid",
+                        "--out", "d", "--passes", "all"})
+                  .all_passes);
 }
 
 TEST(BenchCommandLine, AQemuRun) {

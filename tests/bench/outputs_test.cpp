@@ -75,6 +75,32 @@ TEST(ScenarioJson, ReadsBackAsTheSameScenario) {
   EXPECT_EQ(b.expected_faults, s.expected_faults);
 }
 
+// A whole log keeps its stem, its radial hardness, its whorls and its setworks.
+TEST(ScenarioJson, AWholeLogReadsBackWhole) {
+  const auto load = plant_sim::load_scenario_file(std::string(SAW_SOURCE_DIR) +
+                                                  "/tools/scenarios/whorled-log.json");
+  ASSERT_TRUE(load.scenario) << load.error;
+  const plant_sim::LogSpec& log = load.scenario->log;
+  const auto back = plant_sim::parse_scenario(bench::scenario_json(*load.scenario).dump());
+  ASSERT_TRUE(back.scenario) << back.error;
+  const plant_sim::LogSpec& b = back.scenario->log;
+  EXPECT_EQ(b.ovality, log.ovality);
+  ASSERT_EQ(b.radial_hardness.size(), log.radial_hardness.size());
+  EXPECT_EQ(b.radial_hardness[2].factor, log.radial_hardness[2].factor);
+  ASSERT_EQ(b.whorls.size(), log.whorls.size());
+  ASSERT_EQ(b.whorls[3].branches.size(), log.whorls[3].branches.size());
+  EXPECT_EQ(b.whorls[3].branches[4].rise_deg, log.whorls[3].branches[4].rise_deg);
+  EXPECT_EQ(b.whorls[1].branches[2].azimuth_deg, log.whorls[1].branches[2].azimuth_deg);
+  ASSERT_TRUE(b.setworks);
+  EXPECT_EQ(b.setworks->boards_cm, log.setworks->boards_cm);
+  EXPECT_EQ(b.setworks->first_offset_cm, log.setworks->first_offset_cm);
+  EXPECT_EQ(b.setworks->kerf_cm, log.setworks->kerf_cm);
+  const auto paper =
+      plant_sim::parse_scenario(bench::scenario_json(saw::test::paper_scenario()).dump());
+  ASSERT_TRUE(paper.scenario);
+  EXPECT_TRUE(paper.scenario->log.single_pass_law()) << "no whole-log keys for a single pass";
+}
+
 TEST(TraceCsv, EveryRowHasEveryColumn) {
   bench::RunResult r;
   bench::TraceRow row{};

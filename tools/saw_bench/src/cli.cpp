@@ -1,5 +1,6 @@
 #include "bench/cli.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <optional>
 #include <string>
@@ -148,8 +149,9 @@ std::optional<std::string> check_together(Options& o, const Given& given) {
     if (o.target != "host") {
       return "a population runs on the host target (--target qemu takes a --scenario)";
     }
-    if (o.all_passes) {
-      return "--passes is for a --scenario";
+    if (o.all_passes && std::find(o.controllers.begin(), o.controllers.end(),
+                                  Controller::constant_feed) != o.controllers.end()) {
+      return "--passes all does not take constant-feed: its feed is searched over whole runs";
     }
   } else {
     if (o.scenario_path.empty()) {
@@ -185,6 +187,7 @@ const char* usage_text() {
          "                 [--passes first|all]\n"
          "       saw-bench --population N --seed S --controller C[,C...]|all --out DIR\n"
          "                 [--threads T] [--spread none|mill] [--logs mill|knots]\n"
+         "                 [--passes first|all]\n"
          "                 [--set name=value]...\n"
          "  C: self-tuning, fixed-pid, constant-feed, paper-literal\n"
          "  --spread mill draws each run's saw motor, wheels, carriage and sensors too\n"
@@ -192,7 +195,8 @@ const char* usage_text() {
          "    and whorls\n"
          "  --set sends 'SET name value' over the operator link after the controller's setup\n"
          "  --passes all cuts every pass of a whole log's setworks, NEXT between them (the\n"
-         "    default, first, cuts its first pass only)\n"
+         "    default, first, cuts its first pass only); with --population, each log is a\n"
+         "    whole log, and its run is the whole breakdown\n"
          "  --target qemu runs the mps2-an386 PIL image (default: the cortex-m4 preset's)\n"
          "    under qemu-system-arm in lockstep, -icount shift=N (default 6)\n"
          "exit status: 0 ok, 2 usage or malformed scenario, 3 run failed (docs/bench.md);\n"

@@ -166,6 +166,7 @@ int run_population(const bench::Options& o) {
   }
   bench::PopulationRanges ranges;
   ranges.features = o.log_features;
+  ranges.whole_logs = o.all_passes;
   const bench::PopulationResult p =
       bench::run_population(o.population, o.seed, o.controllers, o.threads, *paper.scenario,
                             o.settings, o.spread, ranges);

@@ -1,5 +1,7 @@
 #include "bench/outputs.hpp"
 
+#include "bench/passes.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -223,6 +225,7 @@ nlohmann::json scenario_json(const plant_sim::Scenario& s) {
     j["log"]["knots"].push_back(
         {{"at_m", k.at_m}, {"length_m", k.length_m}, {"hardness", k.hardness}});
   }
+  add_whole_log_keys(s.log, j["log"]);
   const plant_sim::SawSpec& saw = s.saw;
   j["saw"] = {{"current_limit_a", saw.current_limit_a},
               {"no_load_current_a", saw.no_load_current_a},

@@ -1,6 +1,7 @@
 #include "bench/passes.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -35,6 +36,66 @@ Breakdown breakdown(const std::vector<RunResult>& passes, const plant_sim::Scena
   return b;
 }
 
+namespace {
+
+// The passes' metrics taken together, as Breakdown takes them, and the rest weighted by
+// cut time.
+Metrics merged_metrics(const std::vector<const Metrics*>& passes) {
+  Metrics m;
+  m.cut_complete = !passes.empty();
+  double rms_sq = 0.0;
+  double kj_sq = 0.0;
+  double feed = 0.0;
+  for (const Metrics* p : passes) {
+    m.cut_complete = m.cut_complete && p->cut_complete;
+    m.cut_time_s += p->cut_time_s;
+    m.oracle_cut_time_s += p->oracle_cut_time_s;
+    m.overcurrent_a_s += p->overcurrent_a_s;
+    m.current_peak_a = std::max(m.current_peak_a, p->current_peak_a);
+    m.overtravel_m = std::max(m.overtravel_m, p->overtravel_m);
+    rms_sq += p->current_rms_error_a * p->current_rms_error_a * p->cut_time_s;
+    kj_sq += p->kj_rms_rel_error * p->kj_rms_rel_error * p->cut_time_s;
+    feed += p->mean_feed_m_min * p->cut_time_s;
+  }
+  if (m.cut_time_s > 0.0) {
+    m.throughput_ratio = m.oracle_cut_time_s / m.cut_time_s;
+    m.current_rms_error_a = std::sqrt(rms_sq / m.cut_time_s);
+    m.kj_rms_rel_error = std::sqrt(kj_sq / m.cut_time_s);
+    m.mean_feed_m_min = feed / m.cut_time_s;
+  }
+  return m;
+}
+
+}  // namespace
+
+RunResult merged_run(const std::vector<RunResult>& passes, const plant_sim::Scenario& s) {
+  RunResult r = passes.front();
+  r.trace.clear();
+  r.link_log.clear();
+  r.late_floors.clear();
+  r.operator_floors.clear();
+  const Breakdown b = breakdown(passes, s);
+  std::vector<const Metrics*> metrics;
+  std::vector<const Metrics*> floors;
+  r.sim_time_s = 0.0;
+  r.wall_time_s = 0.0;
+  for (const RunResult& p : passes) {
+    metrics.push_back(&p.metrics);
+    floors.push_back(&p.floor);
+    r.error = r.error.empty() ? p.error : r.error;
+    r.stopping_fault = r.stopping_fault || p.stopping_fault;
+    r.floor_computed = r.floor_computed && p.floor_computed;
+    r.sim_time_s += p.sim_time_s;
+    r.wall_time_s += p.wall_time_s;
+  }
+  r.metrics = merged_metrics(metrics);
+  r.floor = merged_metrics(floors);
+  r.metrics.cut_complete = r.metrics.cut_complete && b.passes_cut == b.passes_planned;
+  r.returned = b.completed;
+  r.faults = b.faults;
+  return r;
+}
+
 std::string breakdown_verdict(const std::vector<RunResult>& passes, const plant_sim::Scenario& s) {
   for (std::size_t k = 0; k < passes.size(); ++k) {
     if (const std::string why = verdict(passes[k], s); !why.empty()) {
@@ -47,6 +108,38 @@ std::string breakdown_verdict(const std::vector<RunResult>& passes, const plant_
            " passes were cut";
   }
   return {};
+}
+
+void add_whole_log_keys(const plant_sim::LogSpec& log, nlohmann::json& log_json) {
+  if (log.ovality != 1.0) {
+    log_json["ovality"] = log.ovality;
+  }
+  if (!log.radial_hardness.empty()) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const auto& p : log.radial_hardness) {
+      points.push_back({p.at_share, p.factor});
+    }
+    log_json["radial_hardness"] = points;
+  }
+  if (!log.whorls.empty()) {
+    nlohmann::json whorls = nlohmann::json::array();
+    for (const auto& w : log.whorls) {
+      nlohmann::json branches = nlohmann::json::array();
+      for (const auto& b : w.branches) {
+        branches.push_back({{"azimuth_deg", b.azimuth_deg},
+                            {"rise_deg", b.rise_deg},
+                            {"diameter_cm", b.diameter_cm},
+                            {"hardness", b.hardness}});
+      }
+      whorls.push_back({{"at_m", w.at_m}, {"branches", branches}});
+    }
+    log_json["whorls"] = whorls;
+  }
+  if (log.setworks) {
+    log_json["setworks"] = {{"first_offset_cm", log.setworks->first_offset_cm},
+                            {"boards_cm", log.setworks->boards_cm},
+                            {"kerf_cm", log.setworks->kerf_cm}};
+  }
 }
 
 nlohmann::json breakdown_json(const std::vector<RunResult>& passes, const plant_sim::Scenario& s,

@@ -1,5 +1,7 @@
 #include "bench/population.hpp"
 
+#include "bench/passes.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -114,6 +116,11 @@ plant_sim::Scenario random_log(std::uint64_t seed, int index, const plant_sim::S
     draw_log_features(Random(log_seed ^ kFeatureStream).next(), !small_end_first,
                       ranges.feature_ranges, log);
   }
+  if (ranges.whole_logs) {
+    constexpr std::uint64_t kWholeLogStream = 0x77686F6C652D6C67ULL;  // "whole-lg"
+    draw_whole_log(Random(log_seed ^ kWholeLogStream).next(), !small_end_first,
+                   ranges.whole_log_ranges, log);
+  }
   s.sensors.current_noise_a = rng.uniform(ranges.noise_a);
   s.sensors.seed = rng.next() >> 1U;
   s.description = std::string(small_end_first ? "small" : "large") + " end first";
@@ -158,6 +165,7 @@ PopulationResult run_population(int logs, std::uint64_t seed,
   p.threads = threads;
   p.spread = spread;
   p.log_features = ranges.features;
+  p.whole_logs = ranges.whole_logs;
   const MachineDraw machine{spread, plant_sim::SawLoad(saw_from.saw).cutting_w_per_a()};
   for (int i = 0; i < logs; ++i) {
     p.logs.push_back(random_log(seed, i, saw_from, ranges, machine));
@@ -175,7 +183,9 @@ PopulationResult run_population(int logs, std::uint64_t seed,
       // A plant that cannot be built (a nameplate no circuit meets) is the bench's own
       // error for that run, not the end of the population.
       try {
-        run.result = run_scenario(log, run.controller, false, settings);
+        run.result = ranges.whole_logs
+                         ? merged_run(run_passes(log, run.controller, false, settings), log)
+                         : run_scenario(log, run.controller, false, settings);
       } catch (const std::exception& e) {
         run.result.error = e.what();
       }
@@ -258,6 +268,8 @@ nlohmann::json population_json(const PopulationResult& p, std::uint64_t seed) {
   j["spread"] = p.spread == Spread::mill ? "mill" : "none";
   j["logs"] = p.logs.size();
   j["log_kinds"] = p.log_features ? "mill" : "knots";
+  // Each run's metrics are then its whole breakdown's (merged_run).
+  j["whole_logs"] = p.whole_logs;
   j["seed"] = seed;
   j["threads"] = p.threads;
   j["sim_time_s"] = p.sim_time_s;

@@ -32,9 +32,19 @@ struct Breakdown {
 
 Breakdown breakdown(const std::vector<RunResult>& passes, const plant_sim::Scenario& s);
 
+// The whole breakdown as one run, for a population: sums of times and overcurrents,
+// the highest peak and overtravel, the RMS errors and the mean feed weighted by each
+// pass's cut time, every fault; complete and returned only when every planned pass was.
+// The identified values are the first pass's.
+RunResult merged_run(const std::vector<RunResult>& passes, const plant_sim::Scenario& s);
+
 // Why the breakdown failed, or empty: the first pass whose verdict failed, or a pass that
 // was never cut.
 std::string breakdown_verdict(const std::vector<RunResult>& passes, const plant_sim::Scenario& s);
+
+// The whole log's keys of a scenario's log (tools/scenarios/README.md), for
+// scenario_json: none for a single-pass log.
+void add_whole_log_keys(const plant_sim::LogSpec& log, nlohmann::json& log_json);
 
 // summary.json: each pass's summary under `passes` and the whole log's under `log`.
 nlohmann::json breakdown_json(const std::vector<RunResult>& passes, const plant_sim::Scenario& s,

@@ -11,6 +11,7 @@
 #include "bench/log_features.hpp"
 #include "bench/machine_spread.hpp"
 #include "bench/run.hpp"
+#include "bench/whole_log_draw.hpp"
 #include "plant_sim/scenario.hpp"
 
 namespace bench {
@@ -29,6 +30,10 @@ struct PopulationRanges {
   // them a log is the same as with them in all else.
   bool features = true;
   LogFeatureRanges feature_ranges;
+  // Whole logs cut in passes (--passes all), from a stream of their own: the stem,
+  // radial hardness, whorls and setworks replace the scattered knots.
+  bool whole_logs = false;
+  WholeLogRanges whole_log_ranges;
 };
 
 // Whether each run draws its own machine too, and the nominal cutting power per ampere.
@@ -71,6 +76,7 @@ struct PopulationResult {
   int threads = 1;
   Spread spread = Spread::none;
   bool log_features = true;  // PopulationRanges::features
+  bool whole_logs = false;   // PopulationRanges::whole_logs: each run the whole breakdown
   int failed_runs() const;
 };
 
