@@ -7,39 +7,14 @@
 
 #include "bench/outputs.hpp"
 #include "plant_sim/log_profile.hpp"
+#include "plant_sim/stem.hpp"
 
 namespace bench {
 
-Breakdown breakdown(const std::vector<RunResult>& passes, const plant_sim::Scenario& s) {
-  Breakdown b;
-  b.passes_planned = plant_sim::LogProfile::passes(s.log);
-  b.passes_cut = passes.size();
-  b.completed = passes.size() == b.passes_planned;
-  for (const RunResult& r : passes) {
-    b.completed = b.completed && completed_without_stop(r) && r.metrics.cut_complete;
-    b.cut_time_s += r.metrics.cut_time_s;
-    b.oracle_cut_time_s += r.metrics.oracle_cut_time_s;
-    b.overcurrent_a_s += r.metrics.overcurrent_a_s;
-    b.current_peak_a = std::max(b.current_peak_a, r.metrics.current_peak_a);
-    b.floor_cut_time_s += r.floor.cut_time_s;
-    b.floor_overcurrent_a_s += r.floor.overcurrent_a_s;
-    b.floor_peak_a = std::max(b.floor_peak_a, r.floor.current_peak_a);
-    for (const std::string& f : r.faults) {
-      if (std::find(b.faults.begin(), b.faults.end(), f) == b.faults.end()) {
-        b.faults.push_back(f);
-      }
-    }
-  }
-  b.throughput_ratio = b.cut_time_s > 0.0 ? b.oracle_cut_time_s / b.cut_time_s : 0.0;
-  b.floor_throughput_ratio =
-      b.floor_cut_time_s > 0.0 ? b.oracle_cut_time_s / b.floor_cut_time_s : 0.0;
-  return b;
-}
-
 namespace {
 
-// The passes' metrics taken together, as Breakdown takes them, and the rest weighted by
-// cut time.
+// The passes' metrics taken together: times and overcurrents summed, the highest peak
+// and overtravel, the rest weighted by cut time.
 Metrics merged_metrics(const std::vector<const Metrics*>& passes) {
   Metrics m;
   m.cut_complete = !passes.empty();
@@ -66,7 +41,43 @@ Metrics merged_metrics(const std::vector<const Metrics*>& passes) {
   return m;
 }
 
+std::vector<const Metrics*> pass_metrics(const std::vector<RunResult>& passes, bool floor) {
+  std::vector<const Metrics*> out;
+  for (const RunResult& r : passes) {
+    out.push_back(floor ? &r.floor : &r.metrics);
+  }
+  return out;
+}
+
 }  // namespace
+
+Breakdown breakdown(const std::vector<RunResult>& passes, const plant_sim::Scenario& s) {
+  Breakdown b;
+  b.passes_planned = plant_sim::LogProfile::passes(s.log);
+  b.passes_cut = passes.size();
+  b.completed = passes.size() == b.passes_planned;
+  for (const RunResult& r : passes) {
+    b.completed = b.completed && completed_without_stop(r) && r.metrics.cut_complete;
+    for (const std::string& f : r.faults) {
+      if (std::find(b.faults.begin(), b.faults.end(), f) == b.faults.end()) {
+        b.faults.push_back(f);
+      }
+    }
+  }
+  const Metrics m = merged_metrics(pass_metrics(passes, false));
+  const Metrics floor = merged_metrics(pass_metrics(passes, true));
+  b.cut_time_s = m.cut_time_s;
+  b.oracle_cut_time_s = m.oracle_cut_time_s;
+  b.throughput_ratio = m.throughput_ratio;
+  b.overcurrent_a_s = m.overcurrent_a_s;
+  b.current_peak_a = m.current_peak_a;
+  b.floor_cut_time_s = floor.cut_time_s;
+  b.floor_overcurrent_a_s = floor.overcurrent_a_s;
+  b.floor_peak_a = floor.current_peak_a;
+  b.floor_throughput_ratio =
+      b.floor_cut_time_s > 0.0 ? b.oracle_cut_time_s / b.floor_cut_time_s : 0.0;
+  return b;
+}
 
 RunResult merged_run(const std::vector<RunResult>& passes, const plant_sim::Scenario& s) {
   RunResult r = passes.front();
@@ -75,21 +86,17 @@ RunResult merged_run(const std::vector<RunResult>& passes, const plant_sim::Scen
   r.late_floors.clear();
   r.operator_floors.clear();
   const Breakdown b = breakdown(passes, s);
-  std::vector<const Metrics*> metrics;
-  std::vector<const Metrics*> floors;
   r.sim_time_s = 0.0;
   r.wall_time_s = 0.0;
   for (const RunResult& p : passes) {
-    metrics.push_back(&p.metrics);
-    floors.push_back(&p.floor);
     r.error = r.error.empty() ? p.error : r.error;
     r.stopping_fault = r.stopping_fault || p.stopping_fault;
     r.floor_computed = r.floor_computed && p.floor_computed;
     r.sim_time_s += p.sim_time_s;
     r.wall_time_s += p.wall_time_s;
   }
-  r.metrics = merged_metrics(metrics);
-  r.floor = merged_metrics(floors);
+  r.metrics = merged_metrics(pass_metrics(passes, false));
+  r.floor = merged_metrics(pass_metrics(passes, true));
   r.metrics.cut_complete = r.metrics.cut_complete && b.passes_cut == b.passes_planned;
   r.returned = b.completed;
   r.faults = b.faults;
@@ -149,11 +156,11 @@ nlohmann::json breakdown_json(const std::vector<RunResult>& passes, const plant_
   j["controller"] = name(c);
   j["target"] = target;
   j["passes"] = nlohmann::json::array();
+  const std::vector<double> offsets_cm = plant_sim::pass_offsets_cm(s.log);
   for (std::size_t k = 0; k < passes.size(); ++k) {
     nlohmann::json p = summary_json(passes[k], s, c, target);
     p["pass"] = k + 1;
-    p["offset_cm"] =
-        plant_sim::LogProfile(s.log, s.saw.load_coefficient_a_per_rpm_cm, k).offset_cm();
+    p["offset_cm"] = offsets_cm[std::min(k, offsets_cm.size() - 1)];
     j["passes"].push_back(p);
   }
   const Breakdown b = breakdown(passes, s);
