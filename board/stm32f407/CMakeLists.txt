@@ -28,7 +28,7 @@ add_library(stm32f407 STATIC
 target_link_libraries(stm32f407 PUBLIC stm32f407_logic cortex_m_runtime hal)
 saw_firmware_library(stm32f407)
 
-# The budgets (64 KiB flash, 16 KiB RAM) are ASSERTs in the linker script: a bigger
+# The budgets (80 KiB flash, 24 KiB RAM) are ASSERTs in the linker script: a bigger
 # image does not link.
 set(script ${CMAKE_CURRENT_SOURCE_DIR}/stm32f407.ld)
 saw_add_image(saw-stm32f407 LINKER_SCRIPT ${script}

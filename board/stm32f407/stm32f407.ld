@@ -24,9 +24,12 @@ __parameter_store_end = 0x0800C000;
    5 ms tick and 0.5 KiB for the 40 ms tick: about 2.8 KiB together, so 4 KiB. */
 __stack_size = 5K;
 
-/* The budgets (docs/targets.md): the link fails beyond them. */
-__flash_budget = 64K;
-__ram_budget = 16K;
+/* The budgets (docs/targets.md): the link fails beyond them. The flash budget is sectors
+   3 and 4 (16 + 64 KiB), so that the image never reaches the 128 KiB sectors and an
+   update erases two sectors. The RAM budget is 24 KiB, a fifth of the chip: the whole
+   log's pass memory and geometry (issue 17) did not fit the 16 KiB it was before. */
+__flash_budget = 80K;
+__ram_budget = 24K;
 
 SECTIONS
 {
@@ -75,5 +78,5 @@ __ram_used = __stack_top - ORIGIN(RAM);
 
 ASSERT(SIZEOF(.boot) > 0, "the vector table is missing from sector 0")
 ASSERT(ADDR(.text) >= __parameter_store_end, "code placed in the parameter sectors")
-ASSERT(__flash_used <= __flash_budget, "flash budget exceeded: text + data above 64 KiB")
-ASSERT(__ram_used <= __ram_budget, "RAM budget exceeded: data + bss + noinit + stack above 16 KiB")
+ASSERT(__flash_used <= __flash_budget, "flash budget exceeded: text + data above 80 KiB")
+ASSERT(__ram_used <= __ram_budget, "RAM budget exceeded: data + bss + noinit + stack above 24 KiB")

@@ -10,9 +10,10 @@ constexpr std::int64_t kReplyTimeoutUs = 100000;
 
 }  // namespace
 
-void CommandRelay::forward(CycleCommand command, hal::Clock& clock, LinkTransmitter& tx) {
+void CommandRelay::forward(CycleCommand command, const CycleArguments& arguments,
+                           hal::Clock& clock, LinkTransmitter& tx) {
   pending_id_ = next_id_++;
-  if (!requests_.push({pending_id_, command})) {
+  if (!requests_.push({pending_id_, command, arguments})) {
     tx.error(ErrorCode::busy, "busy");
     return;
   }
@@ -63,6 +64,9 @@ void CommandRelay::reply(const CommandReply& reply, LinkTransmitter& tx) {
       break;
     case CommandResult::log_not_loaded:
       tx.error(ErrorCode::log_not_loaded, "no log loaded: LOADED first");
+      break;
+    case CommandResult::plane_outside_log:
+      tx.error(ErrorCode::out_of_range, "plane outside the scanned log");
       break;
   }
 }

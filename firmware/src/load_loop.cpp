@@ -32,6 +32,22 @@ float measured_lag_s(const LoadSample& s, const Config& c) {
   return s.load_lag_s + transducer_lag_s(s, c);
 }
 
+// The gullet limit (control/gullet_limit.hpp) as a speed, over the tallest cut from the
+// blade to a braking distance ahead of it (the tail warning's, from the feed limit), so
+// that the carriage is down to a taller section's limit when the blade reaches it. 0: no
+// limit, the pass's height not being known.
+float gullet_rpm(const TickWindow& w, const Config& c) {
+  const PassGeometry& g = w.pass;
+  if (!g.offset_known) {
+    return 0.0F;
+  }
+  const float height_cm = control::tallest_cut_cm(g.log, g.offset_cm, w.cut_position_m,
+                                                  w.cut_position_m + c.tail_warning_m);
+  const control::Blade<float> blade{c.blade_pitch_mm, c.gullet_area_mm2, c.blade_speed_m_s,
+                                    c.gullet_fill};
+  return rpm_from_m_min(control::gullet_feed_m_s(blade, height_cm) * 60.0F, c.feed_per_rpm_m_s);
+}
+
 }  // namespace
 
 void FeedControl::set_limits(const Config& c) {
@@ -69,9 +85,14 @@ void FeedControl::set_limits(const Config& c) {
                                                          float kj_before,
                                                          control::SelfTuner<float>& tuner) {
   const float error = s.setpoint_a - s.load_current_a;
+  // The feed limit, and the gullet's below it where it is known.
+  control::OutputLimits<float> limits = feed_limits(c);
+  if (gullet_rpm_ > 0.0F) {
+    limits.maximum = control::max(limits.minimum, control::min(limits.maximum, gullet_rpm_));
+  }
+  pid_.set_limits(limits);
   if (s.previous != CycleState::cut) {
     // Bumpless: the PID continues from the feed the carriage has now.
-    pid_.set_limits(feed_limits(c));
     pid_.switch_in(w.speed_reference_rpm, error);
     first_rise_ = true;
   }
@@ -174,6 +195,7 @@ void FeedControl::step(const TickWindow& w, const LoadSample& s, const Config& c
   // An estimate that is not a positive number is a computation fault (a corrupted word,
   // an FPU fault): it is never used, and the supervisor hands over to the backup.
   estimate_invalid_ = !control::is_finite(estimate) || !(estimate > 0.0F);
+  gullet_rpm_ = gullet_rpm(w, c);
   if (s.state == CycleState::cut) {
     step_cut(w, s, c, estimate, kj_before, tuner);
   } else if (s.state == CycleState::entry) {
@@ -322,6 +344,7 @@ void LoadLoop::start() {
   r.measure = static_cast<std::uint8_t>(reading_.measure);
   r.load_lag_s = machine_.lags().load_lag_s;
   r.speed_lag_s = machine_.lags().speed_lag_s;
+  r.gullet_feed_m_min = m_min_from_rpm(feed_.gullet_limit_rpm(), config_.feed_per_rpm_m_s);
   ends_.telemetry.push(r);
 }
 

@@ -2,11 +2,12 @@
 // through the command tables.
 #include "firmware/operator_commands.hpp"
 #include "firmware/background.hpp"
+#include "firmware/text.hpp"
 
 namespace firmware {
 namespace {
 
-constexpr std::size_t kMaxWords = 3;
+constexpr std::size_t kMaxWords = 4;  // LOADED and its scanned log
 
 constexpr std::size_t length_of(const char* s) {
   std::size_t n = 0;
@@ -20,23 +21,37 @@ char upper(char c) {
   return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
 }
 
+// A number a cycle command may carry, and its range.
+struct Argument {
+  float low;
+  float high;
+};
+
+// LOADED's scanned log: length [m], then its largest diameters [cm] at the end the blade
+// enters and at the end it leaves. START's and NEXT's setworks plane: its distance from
+// the log's axis [cm], either side.
+constexpr Argument kScannedLog[] = {{0.1F, 20.0F}, {5.0F, 200.0F}, {5.0F, 200.0F}};
+constexpr Argument kPlane[] = {{-100.0F, 100.0F}};
+
 struct CycleWord {
   const char* word;
   CycleCommand command;
+  const Argument* arguments;  // none, or exactly these
+  std::size_t count;
 };
 
 constexpr CycleWord kCycleWords[] = {
-    {"LOADED", CycleCommand::log_loaded},
-    {"START", CycleCommand::start},
-    {"STOP", CycleCommand::stop},
-    {"HOLD", CycleCommand::hold},
-    {"RESUME", CycleCommand::resume},
-    {"NEXT", CycleCommand::next_board},
-    {"DONE", CycleCommand::last_board},
-    {"HOME", CycleCommand::home},
-    {"RESET", CycleCommand::reset},
-    {"BACKUP", CycleCommand::to_backup},
-    {"COMPUTER", CycleCommand::to_computer},
+    {"LOADED", CycleCommand::log_loaded, kScannedLog, 3},
+    {"START", CycleCommand::start, kPlane, 1},
+    {"STOP", CycleCommand::stop, nullptr, 0},
+    {"HOLD", CycleCommand::hold, nullptr, 0},
+    {"RESUME", CycleCommand::resume, nullptr, 0},
+    {"NEXT", CycleCommand::next_board, kPlane, 1},
+    {"DONE", CycleCommand::last_board, nullptr, 0},
+    {"HOME", CycleCommand::home, nullptr, 0},
+    {"RESET", CycleCommand::reset, nullptr, 0},
+    {"BACKUP", CycleCommand::to_backup, nullptr, 0},
+    {"COMPUTER", CycleCommand::to_computer, nullptr, 0},
 };
 
 }  // namespace
@@ -96,6 +111,29 @@ std::size_t tokenize(const char* line, std::size_t length, Token* tokens, bool& 
   return count;
 }
 
+// The numbers after a cycle command's word, none or all of them, each in its range; a
+// refusal is answered here and nothing is forwarded.
+template <typename Token>
+bool read_arguments(const CycleWord& c, const Token* t, std::size_t n, CycleArguments& out,
+                    LinkTransmitter& tx) {
+  out.count = n - 1;
+  if (out.count != 0 && out.count != c.count) {
+    tx.error(ErrorCode::syntax, c.count == 0 ? "takes no argument" : "wrong number of arguments");
+    return false;
+  }
+  for (std::size_t i = 0; i < out.count; ++i) {
+    if (!parse_float(t[i + 1].text, t[i + 1].length, out.value[i])) {
+      tx.error(ErrorCode::bad_number, "bad number");
+      return false;
+    }
+    if (!(out.value[i] >= c.arguments[i].low && out.value[i] <= c.arguments[i].high)) {
+      tx.error(ErrorCode::out_of_range, "out of range");
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 void Background::handle_line(const char* line, std::size_t length) {
@@ -117,10 +155,9 @@ void Background::handle_line(const char* line, std::size_t length) {
 bool Background::dispatch_cycle_command(const Token* t, std::size_t n) {
   for (const CycleWord& c : kCycleWords) {
     if (is(t[0], c.word)) {
-      if (n != 1) {
-        tx_.error(ErrorCode::syntax, "takes no argument");
-      } else {
-        relay_.forward(c.command, io_.clock, tx_);
+      CycleArguments arguments{};
+      if (read_arguments(c, t, n, arguments, tx_)) {
+        relay_.forward(c.command, arguments, io_.clock, tx_);
       }
       return true;
     }

@@ -74,6 +74,13 @@ void send_status(const FastStatus& s, const TelemetryRecord& identified, const C
   w.text(" no_load_a=").fixed(identified.no_load_current_a, 2);
   w.text(" tj_s=").fixed(identified.load_lag_s, 3);
   w.text(" tn_s=").fixed(identified.speed_lag_s, 4);
+  // The gullet limit ahead of the blade, or "none" without the pass's height.
+  w.text(" gullet_m_min=");
+  if (identified.gullet_feed_m_min > 0.0F) {
+    w.fixed(identified.gullet_feed_m_min, 1);
+  } else {
+    w.text("none");
+  }
   w.text(" faults=");
   fault_names(w, s.faults);
   tx.ok(w.data());

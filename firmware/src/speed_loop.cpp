@@ -100,9 +100,14 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
     CommandReply reply{request.id, CommandResult::accepted, 0};
     if (request.command == CycleCommand::reset) {
       reply.faults_remaining = faults.reset();
+    } else if (!admits(pass_, request.command, request.arguments)) {
+      reply.result = CommandResult::plane_outside_log;
     } else {
       const bool blocking = faults.worst() > Reaction::warn;
       reply.result = cycle_.command(request.command, blocking);
+      if (reply.result == CommandResult::accepted) {
+        adopt(pass_, request.command, request.arguments);
+      }
       if (request.command == CycleCommand::to_computer && reply.result == CommandResult::accepted) {
         drive_.adopt_motion(in.speed_rpm, config_.standstill_rpm);
       }
@@ -191,6 +196,7 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
     building_.boards = cycle_.boards_cut();
     building_.last_end_by_tail = cycle_.last_end_by_tail_sensor();
     building_.last_board_length_m = cycle_.last_board_length_m();
+    building_.pass = pass_;
     ends_.window.write(building_);
     window_saturated_ = false;
   }

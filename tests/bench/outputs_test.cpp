@@ -167,7 +167,8 @@ TEST(LinkLog, HoldsTheWholeSetUpInOrderAndNoTelemetry) {
       EXPECT_GE(lines[i].time_ms, lines[i - 1].time_ms);
     }
   }
-  EXPECT_EQ(lines[lines.size() - 2].text, "START");
+  // The cut through the pith, the setworks' plane.
+  EXPECT_EQ(lines[lines.size() - 2].text, "START 0");
   EXPECT_EQ(lines.back().text, "OK");
 }
 

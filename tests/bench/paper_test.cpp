@@ -293,7 +293,7 @@ TEST_F(SawBench, WritesTheSummaryTheTraceAndThePlot) {
   std::ifstream link(dir_ / "link.log");
   const std::string log((std::istreambuf_iterator<char>(link)), {});
   EXPECT_EQ(log.rfind("    100 > COMPUTER\n", 0), 0U) << log;
-  EXPECT_NE(log.find(" > START\n"), std::string::npos) << log;
+  EXPECT_NE(log.find(" > START 0\n"), std::string::npos) << log;
 }
 
 TEST_F(SawBench, AProvokedFaultPassesAndAnUnprovokedOneFails) {

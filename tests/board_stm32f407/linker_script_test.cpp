@@ -202,10 +202,11 @@ TEST(Stm32f407LinkerScript, ParameterStoreSymbolsMatchTheBoard) {
 }
 
 TEST(Stm32f407LinkerScript, Budgets) {
-  // docs/targets.md: 64 KiB of flash and 16 KiB of RAM, enforced by the script's ASSERTs.
+  // docs/targets.md: 80 KiB of flash, sectors 3 and 4, and 24 KiB of RAM, enforced by
+  // the script's ASSERTs.
   const std::string script = read_script();
-  EXPECT_EQ(symbol(script, "__flash_budget"), 64 * 1024);
-  EXPECT_EQ(symbol(script, "__ram_budget"), 16 * 1024);
+  EXPECT_EQ(symbol(script, "__flash_budget"), (16 + 64) * 1024);
+  EXPECT_EQ(symbol(script, "__ram_budget"), 24 * 1024);
   const std::optional<Region> ram = region(script, "RAM");
   ASSERT_TRUE(ram.has_value());
   EXPECT_EQ(ram->origin, 0x20000000);

@@ -120,7 +120,7 @@ class Relay : public testing::Test {
 };
 
 TEST_F(Relay, ForwardsACommandAndRepliesWithTheLoopsAnswer) {
-  relay_.forward(CycleCommand::start, clock_, tx_);
+  relay_.forward(CycleCommand::start, {}, clock_, tx_);
   EXPECT_TRUE(relay_.waiting());
   firmware::CommandRequest request{};
   ASSERT_TRUE(loop_requests_.pop(request));
@@ -132,7 +132,7 @@ TEST_F(Relay, ForwardsACommandAndRepliesWithTheLoopsAnswer) {
 }
 
 TEST_F(Relay, NamesTheFaultsAResetLeaves) {
-  relay_.forward(CycleCommand::reset, clock_, tx_);
+  relay_.forward(CycleCommand::reset, {}, clock_, tx_);
   firmware::CommandRequest request{};
   ASSERT_TRUE(loop_requests_.pop(request));
   loop_replies_.push(
@@ -145,7 +145,7 @@ TEST_F(Relay, NamesTheFaultsAResetLeaves) {
 
 TEST_F(Relay, ReportsAnUnansweredCommandAndIgnoresItsLateAnswer) {
   clock_.now_us = 1000;
-  relay_.forward(CycleCommand::hold, clock_, tx_);
+  relay_.forward(CycleCommand::hold, {}, clock_, tx_);
   firmware::CommandRequest request{};
   ASSERT_TRUE(loop_requests_.pop(request));
   relay_.check_timeout(101000, tx_);
@@ -159,10 +159,10 @@ TEST_F(Relay, ReportsAnUnansweredCommandAndIgnoresItsLateAnswer) {
 
 TEST_F(Relay, AFullQueueIsBusy) {
   for (int i = 0; i < 8; ++i) {
-    relay_.forward(CycleCommand::stop, clock_, tx_);
+    relay_.forward(CycleCommand::stop, {}, clock_, tx_);
   }
   EXPECT_TRUE(lines(tx_).empty());
-  relay_.forward(CycleCommand::stop, clock_, tx_);
+  relay_.forward(CycleCommand::stop, {}, clock_, tx_);
   EXPECT_EQ(lines(tx_), (std::vector<std::string>{"ERR 10 busy"}));
 }
 

@@ -177,12 +177,55 @@ TEST_F(Protocol, ShortcutsForOverrideMonitorTelemetryAndRemote) {
   EXPECT_EQ(fields, 16) << line;
 }
 
+// LOADED's scanned log and START's plane give the pass its height, and the gullet limit
+// follows (control/gullet_limit.hpp); a plane that misses the log is refused.
+TEST_F(Protocol, TheScannedLogAndThePlaneSetTheGulletLimit) {
+  ASSERT_EQ(sim_.command("COMPUTER"), "OK");
+  sim_.run_for_ms(50);
+  const auto gullet = [&] {
+    const std::string status = sim_.command("STATUS");
+    const std::size_t at = status.find(" gullet_m_min=");
+    return at == std::string::npos ? status : status.substr(at + 14, status.find(' ', at + 1) - at - 14);
+  };
+  EXPECT_EQ(gullet(), "none");
+  EXPECT_EQ(sim_.command("LOADED 4 40 46"), "OK");
+  EXPECT_EQ(sim_.command("START 20"), "ERR 3 plane outside the scanned log");  // air at 40 cm
+  sim_.run_for_ms(100);
+  EXPECT_EQ(sim_.state(), CycleState::idle);
+  EXPECT_EQ(gullet(), "none");
+  EXPECT_EQ(sim_.command("START -15"), "OK");
+  sim_.run_for_ms(200);
+  // Before the face the tallest cut ahead is the entry end's chord, 2 sqrt(20^2 - 15^2) =
+  // 26.46 cm: a 0.923 mm bite fills 0.6 of 407 mm^2, and 35 m/s over a 44.5 mm pitch
+  // makes that 0.726 m/s.
+  EXPECT_EQ(gullet(), "43.6");
+  EXPECT_EQ(sim_.command("STOP"), "OK");
+  sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 3.0);
+  EXPECT_EQ(sim_.command("HOME"), "OK");
+  ASSERT_TRUE(sim_.run_until([&] { return sim_.state() == CycleState::idle; }, 20.0));
+  // A new log has no plane until its pass starts.
+  EXPECT_EQ(sim_.command("LOADED 4 40 46"), "OK");
+  sim_.run_for_ms(100);
+  EXPECT_EQ(gullet(), "none");
+  EXPECT_EQ(sim_.command("SET gullet_fill 0"), "OK gullet_fill=0");
+  EXPECT_EQ(sim_.command("START 0"), "OK");
+  sim_.run_for_ms(200);
+  EXPECT_EQ(gullet(), "none");  // switched off
+}
+
 TEST_F(Protocol, BadInputGetsAnErrorAndChangesNothing) {
   const std::string before = sim_.command("GET current_setpoint_a");
   EXPECT_EQ(sim_.command("FLY"), "ERR 1 unknown command");
   EXPECT_EQ(sim_.command(std::string(200, 'A')), "ERR 4 line too long");
-  EXPECT_EQ(sim_.command("SET current_setpoint_a 10 11"), "ERR 6 too many words");
-  EXPECT_EQ(sim_.command("START now"), "ERR 6 takes no argument");
+  EXPECT_EQ(sim_.command("SET current_setpoint_a 10 11 12"), "ERR 6 too many words");
+  EXPECT_EQ(sim_.command("SET current_setpoint_a 10 11"), "ERR 6 wrong number of arguments");
+  EXPECT_EQ(sim_.command("STOP now"), "ERR 6 takes no argument");
+  EXPECT_EQ(sim_.command("START now"), "ERR 2 bad number");
+  EXPECT_EQ(sim_.command("START 5 6"), "ERR 6 wrong number of arguments");
+  EXPECT_EQ(sim_.command("START 120"), "ERR 3 out of range");
+  EXPECT_EQ(sim_.command("LOADED 4 40"), "ERR 6 wrong number of arguments");
+  EXPECT_EQ(sim_.command("LOADED 4 40 nan"), "ERR 2 bad number");
+  EXPECT_EQ(sim_.command("LOADED 0.05 40 46"), "ERR 3 out of range");
   sim_.inject({'S', 'E', 'T', 0x00, 0xFF, 0x1B, '\n'});
   sim_.run_for_ms(10);
   const auto lines = sim_.take_lines();

@@ -7,7 +7,7 @@ add_library(bench_core STATIC
   src/speed_lag_truth.cpp src/causal_floor.cpp
   src/machine_spread.cpp
   src/cli.cpp src/log_features.cpp src/whole_log_draw.cpp src/outputs.cpp src/population.cpp src/qemu_link.cpp
-  src/passes.cpp src/fault_matrix.cpp src/fault_cases.cpp src/fault_cases_system.cpp src/fault_report.cpp)
+  src/passes.cpp src/mill_link.cpp src/fault_matrix.cpp src/fault_cases.cpp src/fault_cases_system.cpp src/fault_report.cpp)
 target_include_directories(bench_core PUBLIC include)
 target_link_libraries(bench_core PUBLIC saw_rig firmware board_sim board_mps2_link plant_sim
   nlohmann_json::nlohmann_json Threads::Threads)

@@ -20,7 +20,8 @@ class CommandRelay {
       : requests_(requests), replies_(replies) {}
 
   // Queued for the loop, and the time taken when it was (`clock`).
-  void forward(CycleCommand command, hal::Clock& clock, LinkTransmitter& tx);
+  void forward(CycleCommand command, const CycleArguments& arguments, hal::Clock& clock,
+               LinkTransmitter& tx);
   // The 5 ms loop's answers since the last pass, replied.
   void answer(LinkTransmitter& tx);
   // A command the loop has not answered in time, reported and given up.

@@ -119,6 +119,15 @@ struct Config {
   float thermal_alarm_share = 0.9F;     // of the trip level: the warning
   float jam_current_a = 108.0F;         // stator current of the jam trip (3x rated)
   float overload_hold_s = 2.0F;         // the overload hold, then a controlled stop
+
+  // The blade, for the gullet limit (control/gullet_limit.hpp, docs/firmware.md): a
+  // 1 3/4 in pitch with a 16 mm deep gullet, whose area is about pitch x depth / 1.75.
+  // The bite may fill 0.6 of it, inside the 50-75 % that test sawing in softwood found
+  // the gullet can take before it spills (docs/firmware.md cites it). 0: no limit.
+  float blade_pitch_mm = 44.5F;
+  float gullet_area_mm2 = 407.0F;
+  float blade_speed_m_s = 35.0F;  // at the saw motor's rated load
+  float gullet_fill = 0.6F;
 };
 
 enum class ConfigError : std::uint8_t {

@@ -55,6 +55,7 @@ enum class CommandResult : std::uint8_t {
   wrong_state,
   faults_latched,
   log_not_loaded,
+  plane_outside_log,  // the setworks plane misses the scanned log somewhere along it
 };
 
 // What the cycle needs from the rest of the 5 ms tick and from the 40 ms loop.

@@ -52,6 +52,8 @@ class FeedControl {
   float feed_rpm() const { return feed_rpm_; }
   bool estimate_invalid() const { return estimate_invalid_; }
   bool backing_off() const { return back_off_.active(); }
+  // The gullet limit ahead of the blade as of the last step; 0: none.
+  float gullet_limit_rpm() const { return gullet_rpm_; }
   const identification::KjEstimator<float>& estimator() const { return estimator_; }
   const control::PidCoefficients<float>& coefficients() const { return coefficients_; }
 
@@ -67,6 +69,7 @@ class FeedControl {
   control::IncrementalPid<float> pid_;
   control::PidCoefficients<float> coefficients_{0.0F, 0.0F, 0.0F};
   float feed_rpm_ = 0.0F;
+  float gullet_rpm_ = 0.0F;
   bool estimate_invalid_ = false;  // the last K_j estimate was not a positive number
   bool first_rise_ = false;        // the cut's load has not yet come up to the setpoint
   control::LoadBackOff<float> back_off_{};

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "firmware/cycle.hpp"
+#include "firmware/pass_geometry.hpp"
 #include "firmware/timing.hpp"
 #include "identification/load_measure.hpp"
 
@@ -42,6 +43,7 @@ struct TickWindow {
   std::uint32_t boards;
   bool last_end_by_tail;  // the last cut ended on the tail sensor (not the current)
   float last_board_length_m;
+  PassGeometry pass;  // as of the command that began this pass
 };
 
 // The 5 ms loop's state as of its last tick, for the operator link.
@@ -100,6 +102,7 @@ struct TelemetryRecord {
   std::uint8_t measure;     // identification::LoadMeasure in use
   float load_lag_s;         // T_j as identified (machine_identifier.hpp)
   float speed_lag_s;        // T_N as identified
+  float gullet_feed_m_min;  // the gullet limit ahead of the blade; 0: none (no height, off)
 };
 
 struct BoardRecord {
@@ -118,6 +121,7 @@ struct BoardRecord {
 struct CommandRequest {
   std::uint32_t id;
   CycleCommand command;
+  CycleArguments arguments;
 };
 
 struct CommandReply {

@@ -17,6 +17,7 @@
 #include "firmware/io.hpp"
 #include "firmware/mailboxes.hpp"
 #include "firmware/motion.hpp"
+#include "firmware/pass_geometry.hpp"
 #include "firmware/supervisor.hpp"
 #include "firmware/timing.hpp"
 #include "identification/cycle_meter.hpp"
@@ -74,6 +75,7 @@ class SpeedLoop {
   LoadOutput load_{};  // the 40 ms loop's last answer
   FastSupervisor supervisor_{};
   CarriageCycle cycle_{};
+  PassGeometry pass_{};  // of the log and the pass the cycle is in
   Odometry odometry_{};
   DriveControl drive_;
   std::uint32_t ticks_ = 0;

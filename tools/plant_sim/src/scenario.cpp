@@ -77,6 +77,21 @@ void saw_motor(const json& saw, SawSpec& s) {
   }
 }
 
+// The optional blade: all four keys, each within what band mills run.
+std::optional<BladeSpec> blade(const json& saw) {
+  if (!saw.contains("blade")) {
+    return std::nullopt;
+  }
+  const json& b = object_at(saw, "saw", "blade");
+  reject_unknown_keys(b, "saw.blade", {"pitch_mm", "gullet_area_mm2", "speed_m_s", "fill"});
+  BladeSpec s{};
+  s.pitch_mm = number_at(b, "saw.blade", "pitch_mm", 10.0, 120.0);
+  s.gullet_area_mm2 = number_at(b, "saw.blade", "gullet_area_mm2", 20.0, 3000.0);
+  s.speed_m_s = number_at(b, "saw.blade", "speed_m_s", 5.0, 80.0);
+  s.fill = number_at(b, "saw.blade", "fill", 0.05, 0.9);
+  return s;
+}
+
 void sensor_errors(const json& j, SensorSpec& s) {
   s.current_transducer = static_cast<CurrentTransducer>(
       optional_choice(j, "sensors", "current_transducer", 0, {"true-rms", "ideal"}));
@@ -114,13 +129,15 @@ Scenario parse(const json& root) {
   reject_unknown_keys(saw, "saw",
                       {"current_limit_a", "no_load_current_a", "load_coefficient_a_per_rpm_cm",
                        "load_time_constant_s", "model", "rated_current_a", "rated_output_w",
-                       "rated_speed_rpm", "line_voltage_v", "ripple_fraction", "cutting_w_per_a"});
+                       "rated_speed_rpm", "line_voltage_v", "ripple_fraction", "cutting_w_per_a",
+                       "blade"});
   s.saw.current_limit_a = number_at(saw, "saw", "current_limit_a", 0.0, 100.0, true);
   s.saw.no_load_current_a = number_at(saw, "saw", "no_load_current_a", 0.0, 100.0);
   s.saw.load_coefficient_a_per_rpm_cm =
       number_at(saw, "saw", "load_coefficient_a_per_rpm_cm", 0.0, 1.0, true);
   s.saw.load_time_constant_s = number_at(saw, "saw", "load_time_constant_s", 0.001, 10.0);
   saw_motor(saw, s.saw);
+  s.saw.blade = blade(saw);
 
   const json& sensors = object_at(root, "", "sensors");
   reject_unknown_keys(

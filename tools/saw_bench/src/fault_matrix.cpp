@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "bench/mill_link.hpp"
 #include "firmware/parameter_storage.hpp"
 #include "firmware/parameter_table.hpp"
 
@@ -21,13 +22,6 @@ constexpr double kStandstillRpm = 5.0;
 constexpr double kEntryFeedTolerance = 0.02;
 // A normal cycle after recovery takes the fault-free cycle's time, within this.
 constexpr double kCycleTimeTolerance = 0.10;
-
-std::string number(double v) {
-  std::ostringstream out;
-  out.precision(7);
-  out << v;
-  return out.str();
-}
 
 std::string fault_names(std::uint32_t mask) {
   std::string names;
@@ -79,7 +73,7 @@ class CaseRun {
       fail("forward and reverse were both asserted");
     }
     if (entry_overspeed_m_min_ > 0.0) {
-      fail("entry feed " + number(entry_overspeed_m_min_) + " m/min, above its limit");
+      fail("entry feed " + link_number(entry_overspeed_m_min_) + " m/min, above its limit");
     }
     result_.pass = result_.failures.empty();
     return std::move(result_);
@@ -138,7 +132,7 @@ class CaseRun {
     }
     const plant_sim::SawSpec& s = scenario_.saw;
     for (const std::string& line :
-         {std::string("COMPUTER"), "SET current_setpoint_a " + number(s.current_limit_a),
+         {std::string("COMPUTER"), "SET current_setpoint_a " + link_number(s.current_limit_a),
           std::string("SAVE"), std::string("SAVE"), std::string("LOADED")}) {
       if (!expect_ok(line)) {
         return false;
@@ -252,7 +246,7 @@ class CaseRun {
       fail(std::string("reaction ") + name(result_.observed) + ", expected " +
            name(case_.expected));
     } else if (case_.expected != Observed::none && result_.latency_ms > case_.budget_ms) {
-      fail("latency " + number(result_.latency_ms) + " ms over its budget");
+      fail("latency " + link_number(result_.latency_ms) + " ms over its budget");
     }
     if (case_.expected_fault && (fresh & firmware::bit(*case_.expected_fault)) == 0U) {
       fail(std::string("did not latch ") + firmware::info(*case_.expected_fault).name);
@@ -332,7 +326,7 @@ class CaseRun {
       const double took_s = (now_ms() - t0) / 1e3;
       const double reference_s = reference_cycle_s(nominal_);
       if (std::abs(took_s - reference_s) > kCycleTimeTolerance * reference_s) {
-        fail("the next cycle took " + number(took_s) + " s, a normal one " + number(reference_s) +
+        fail("the next cycle took " + link_number(took_s) + " s, a normal one " + link_number(reference_s) +
              " s");
       }
     }
@@ -381,7 +375,7 @@ double CaseRun::reference_cycle_s(const plant_sim::Scenario& s) {
   saw.keep_telemetry(false);
   double took = 0.0;
   if (saw.boot() == hal::Status::ok && saw.command("COMPUTER") == "OK") {
-    saw.command("SET current_setpoint_a " + number(s.saw.current_limit_a));
+    saw.command("SET current_setpoint_a " + link_number(s.saw.current_limit_a));
     saw.command("LOADED");
     saw.run_for_ms(50);
     const double t0 = static_cast<double>(saw.board().now().since_boot().count_us()) / 1e6;

@@ -76,6 +76,23 @@ void add_tracking_metrics(const std::vector<Sample>& trace, std::size_t start, s
   m.kj_rms_rel_error = kj.value();
 }
 
+// The gullets' fill over samples start..last, from the true feed and the cut's height.
+void add_gullet_metrics(const std::vector<Sample>& trace, std::size_t start, std::size_t last,
+                        const plant_sim::LogProfile& log, const plant_sim::BladeSpec& blade,
+                        Metrics& m) {
+  for (std::size_t i = start; i <= last; ++i) {
+    const Sample& s = trace[i];
+    if (!log.in_wood(s.x_m)) {
+      continue;
+    }
+    const double fill = blade.fill_of(s.feed_m_s, log.cut_height_cm(s.x_m));
+    m.gullet_fill_peak = std::max(m.gullet_fill_peak, fill);
+    if (i > start && fill > blade.fill) {
+      m.gullet_over_m += std::max(0.0, s.x_m - trace[i - 1].x_m);
+    }
+  }
+}
+
 // How far past the end before the carriage first stands still.
 double overtravel_m(const std::vector<Sample>& trace, std::size_t end, double length_m) {
   double furthest = length_m;
@@ -91,12 +108,14 @@ double overtravel_m(const std::vector<Sample>& trace, std::size_t end, double le
 }  // namespace
 
 double oracle_speed_m_s(const plant_sim::LogProfile& log, const RunLimits& l, double x) {
+  double v = l.max_feed_m_min / 60.0;
   if (x < l.entry_length_m) {
-    return l.entry_speed_m_min / 60.0;
+    v = l.entry_speed_m_min / 60.0;
+  } else if (const double kj = log.kj_a_per_rpm(x); kj > 0.0) {
+    v = std::min(v, kFeedPerRpmMS * l.oracle_limit_a() / kj);
   }
-  const double max_m_s = l.max_feed_m_min / 60.0;
-  const double kj = log.kj_a_per_rpm(x);
-  return kj > 0.0 ? std::min(max_m_s, kFeedPerRpmMS * l.oracle_limit_a() / kj) : max_m_s;
+  const double height_cm = log.in_wood(x) ? log.cut_height_cm(x) : 0.0;
+  return l.blade && height_cm > 0.0 ? std::min(v, l.blade->feed_limit_m_s(height_cm)) : v;
 }
 
 double oracle_cut_time_s(const plant_sim::LogProfile& log, const RunLimits& limits) {
@@ -142,6 +161,9 @@ Metrics compute_metrics(const std::vector<Sample>& trace, const plant_sim::LogPr
     m.mean_feed_m_min = length / m.cut_time_s * 60.0;
   }
   add_tracking_metrics(trace, cut.start, last, limits, length, m);
+  if (limits.blade) {
+    add_gullet_metrics(trace, cut.start, last, log, *limits.blade, m);
+  }
   if (m.cut_complete) {
     m.overtravel_m = overtravel_m(trace, cut.end, length);
   }

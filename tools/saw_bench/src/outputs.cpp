@@ -240,6 +240,12 @@ nlohmann::json scenario_json(const plant_sim::Scenario& s) {
   if (saw.cutting_w_per_a > 0.0) {
     j["saw"]["cutting_w_per_a"] = saw.cutting_w_per_a;
   }
+  if (saw.blade) {
+    j["saw"]["blade"] = {{"pitch_mm", saw.blade->pitch_mm},
+                         {"gullet_area_mm2", saw.blade->gullet_area_mm2},
+                         {"speed_m_s", saw.blade->speed_m_s},
+                         {"fill", saw.blade->fill}};
+  }
   const plant_sim::SensorSpec& e = s.sensors;
   j["sensors"] = {
       {"current_noise_a", e.current_noise_a},

@@ -12,6 +12,7 @@
 
 #include "bench/causal_floor.hpp"
 #include "bench/constant_feed.hpp"
+#include "bench/mill_link.hpp"
 #include "bench/qemu_saw.hpp"
 #include "bench/speed_lag_truth.hpp"
 #include "bench/true_gain.hpp"
@@ -29,13 +30,6 @@ std::optional<double> get_parameter(rig::VirtualSaw& saw, const std::string& nam
     return std::nullopt;
   }
   return std::stod(reply.substr(eq + 1));
-}
-
-std::string number(double v) {
-  std::ostringstream out;
-  out.precision(7);
-  out << v;
-  return out.str();
 }
 
 // "T time_ms state position feed I setpoint K_j p0 p1 p2 faults_hex" (docs/protocol.md).
@@ -101,14 +95,14 @@ std::vector<std::string> controller_setup(Controller c, const plant_sim::Scenari
       // prediction on the present speed: the fixed loop's best (docs/bench.md). It keeps
       // the braking feed-forward, which with the knot watch on half cycles is better for
       // it on every figure of the population.
-      return {"SET fixed_kj_a_per_rpm " + number(s.saw.load_coefficient_a_per_rpm_cm * 30.0),
+      return {"SET fixed_kj_a_per_rpm " + link_number(s.saw.load_coefficient_a_per_rpm_cm * 30.0),
               "SET backoff_speed_delay 0"};
     case Controller::constant_feed:
       // A sawyer sets a fixed feed by the ammeter's red line: no more than 0.2 s over the
       // overload level. Under the firmware's own 4 s the search runs the motor at 1.6
       // times its rating through whole logs (docs/bench.md, "The constant feed").
-      return {"SET monitor_feed_m_min " + number(constant_feed),
-              "SET overcurrent_time_s " + number(detail::kConstantFeedOverloadS), "MONITOR ON"};
+      return {"SET monitor_feed_m_min " + link_number(constant_feed),
+              "SET overcurrent_time_s " + link_number(detail::kConstantFeedOverloadS), "MONITOR ON"};
     case Controller::paper_literal:
       // Let the erratum's small K_j through instead of clamping it at kj_min.
       return {"SET kj_min_a_per_rpm 0.0005", "SET paper_literal_model 1"};
@@ -246,7 +240,9 @@ bool set_up(rig::VirtualSaw& saw, const plant_sim::Scenario& scenario, Controlle
   saw.run_for_ms(50);
   // The operator's setpoint, and nothing of the plant: the firmware finds the rest.
   std::vector<std::string> setup = {"SET current_setpoint_a " +
-                                    number(scenario.saw.current_limit_a)};
+                                    link_number(scenario.saw.current_limit_a)};
+  const auto blade = blade_settings(scenario.saw);
+  setup.insert(setup.end(), blade.begin(), blade.end());
   // The constant feed depends on the limits the settings leave: it is set after them.
   if (controller != Controller::constant_feed) {
     const auto own = controller_setup(controller, scenario, 0.0);
@@ -263,6 +259,7 @@ bool set_up(rig::VirtualSaw& saw, const plant_sim::Scenario& scenario, Controlle
     return false;
   }
   r.limits = values->limits;
+  r.limits.blade = scenario.saw.blade;
   r.operator_acceleration_m_s2 = values->acceleration_m_s2;
   const auto measure = firmware_measure(saw);
   if (!measure) {
@@ -281,7 +278,7 @@ bool set_up(rig::VirtualSaw& saw, const plant_sim::Scenario& scenario, Controlle
     start = controller_setup(controller, scenario, r.constant_feed_m_min);
   }
   start.emplace_back("TELEMETRY ON");
-  start.emplace_back("LOADED");
+  start.push_back(loaded_line(scenario));
   return send_all(saw, start, r);
 }
 
@@ -356,12 +353,13 @@ void cut_the_log(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, Ru
   double kj_estimate = 0.0;
   const double start_s = saw.plant().truth().time_s;
   saw.on_step([&] { record_step(saw, gain, keep_trace, r, samples, kj_estimate); });
-  if (saw.command(start) != "OK") {
-    r.error = start + " was refused";
+  const plant_sim::LogProfile& log = saw.plant().log();
+  const std::string line = pass_line(start, log.offset_cm());
+  if (const std::string reply = saw.command(line); reply != "OK") {
+    r.error = "'" + line + "' was refused: " + reply;
     return;
   }
   // Four times the physical limit, plus the approach and the return.
-  const plant_sim::LogProfile& log = saw.plant().log();
   const double budget_s = 4.0 * oracle_cut_time_s(log, r.limits) + 60.0;
   const auto stopped = [&] {
     const auto s = saw.state();

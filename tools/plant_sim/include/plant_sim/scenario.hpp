@@ -74,6 +74,26 @@ struct LogSpec {
 // the in-model law T_j dI_A/dt + I_A = K_j n that the estimator assumes (for comparison).
 enum class SawModel { induction, first_order };
 
+// The blade's gullets (docs/plant.md, "The gullet limit"): each tooth carries the wood it
+// cuts, its bite times the cut's height, in its gullet, and filled past `fill` of the
+// gullet's area the sawdust spills into the kerf.
+struct BladeSpec {
+  double pitch_mm;
+  double gullet_area_mm2;
+  double speed_m_s;  // the band's, at the saw motor's rated speed
+  double fill;       // the share of the gullet's area the bite may fill
+
+  // The share of the gullet a feed fills in a cut this tall.
+  double fill_of(double feed_m_s, double height_cm) const {
+    const double bite_mm = feed_m_s / speed_m_s * pitch_mm;
+    return bite_mm * height_cm * 10.0 / gullet_area_mm2;
+  }
+  // The fastest feed that fills no more than `fill` [m/s].
+  double feed_limit_m_s(double height_cm) const {
+    return fill * gullet_area_mm2 / (height_cm * 10.0) / pitch_mm * speed_m_s;
+  }
+};
+
 struct SawSpec {
   double current_limit_a;                // I_A*: permitted stator current above no-load
   double no_load_current_a;              // I0, the idling stator current
@@ -89,6 +109,8 @@ struct SawSpec {
   // Watts of cutting power per scenario ampere of K_j n; 0: from this motor's own rating.
   // A population of machines keeps the nominal motor's, so that a log cuts the same.
   double cutting_w_per_a = 0.0;
+  // Optional: without it the gullets are taken as never full.
+  std::optional<BladeSpec> blade = std::nullopt;
 };
 
 // Optional: the carriage, where it differs from the plant's (docs/plant.md); what is not

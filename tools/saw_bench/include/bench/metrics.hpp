@@ -2,6 +2,7 @@
 // the plant's true state at every simulated millisecond.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "plant_sim/log_profile.hpp"
@@ -30,6 +31,9 @@ struct RunLimits {
   // holds: the two differ wherever the motor's current is not linear in its load. Zero
   // means equal (the in-model saw).
   double cut_limit_a = 0.0;
+  // The plant's blade, whose gullets bound the oracle's feed as they bound the saw's;
+  // none: the gullets never fill.
+  std::optional<plant_sim::BladeSpec> blade = std::nullopt;
 
   double oracle_limit_a() const { return cut_limit_a > 0.0 ? cut_limit_a : current_limit_a; }
 };
@@ -45,10 +49,15 @@ struct Metrics {
   double kj_rms_rel_error = 0.0;
   double mean_feed_m_min = 0.0;
   double overtravel_m = 0.0;
+  // With a blade: the largest share of a gullet the bite filled over the cut, and how far
+  // the blade cut with its gullets fuller than the blade's `fill`.
+  double gullet_fill_peak = 0.0;
+  double gullet_over_m = 0.0;
 };
 
 // The oracle's feed at x: the entry speed on [0, entry_length), elsewhere the feed that
-// holds the current limit on K_j(x), capped at the feed limit [m/s].
+// holds the current limit on K_j(x), capped at the feed limit [m/s]; with a blade, never
+// faster than its gullets carry in the cut's height at x.
 double oracle_speed_m_s(const plant_sim::LogProfile& log, const RunLimits& limits, double x_m);
 
 // The physical limit for the entry rule and the feed limit: the integral over x of

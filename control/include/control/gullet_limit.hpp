@@ -1,0 +1,80 @@
+// The gullet limit (docs/firmware.md, "The gullet limit"). Each tooth carries the wood it
+// cuts, its bite times the cut's height, out of the kerf in its gullet; filled past a
+// share of the gullet's area the sawdust spills into the kerf and the blade wanders. So
+//   bite x height <= fill x gullet area,   bite = feed x pitch / blade speed,
+// and the feed the blade can carry falls as the cut gets taller. The heights come from
+// the log as the scanner saw it and the setworks' plane through it.
+#pragma once
+
+#include "control/numeric.hpp"
+
+namespace control {
+
+template <Real Scalar>
+struct Blade {
+  Scalar pitch_mm;
+  Scalar gullet_area_mm2;
+  Scalar speed_m_s;  // at the saw motor's rated load
+  Scalar fill;       // of the gullet's area that the bite may take; 0: no limit
+};
+
+// The fastest feed [m/s] whose bite fills `fill` of the gullet in a cut `height_cm` tall.
+// Zero when there is no limit: the fill is 0, or the height is unknown (not positive).
+template <Real Scalar>
+constexpr Scalar gullet_feed_m_s(const Blade<Scalar>& b, Scalar height_cm) {
+  if (!(b.fill > Scalar{0}) || !(height_cm > Scalar{0}) || !(b.pitch_mm > Scalar{0})) {
+    return Scalar{0};
+  }
+  constexpr Scalar kMmPerCm = 10;
+  const Scalar bite_mm = b.fill * b.gullet_area_mm2 / (height_cm * kMmPerCm);
+  return bite_mm / b.pitch_mm * b.speed_m_s;
+}
+
+// The log as a scanner gives it: its length and its largest diameters at the end the
+// blade enters and the end it leaves, taken as a round cone between them. Length 0: not
+// scanned. The largest diameter makes an oval section's chord come out no shorter than
+// it is, so the limit errs towards the slower feed.
+template <Real Scalar>
+struct ScannedLog {
+  Scalar length_m;
+  Scalar entry_diameter_cm;
+  Scalar exit_diameter_cm;
+};
+
+// The chord a plane `offset_cm` from the axis cuts through a round section: 0 if it
+// misses.
+template <Real Scalar>
+constexpr Scalar chord_cm(Scalar diameter_cm, Scalar offset_cm) {
+  const Scalar r = diameter_cm / Scalar{2};
+  const Scalar square = r * r - offset_cm * offset_cm;
+  return square > Scalar{0} ? Scalar{2} * sqrt(square) : Scalar{0};
+}
+
+template <Real Scalar>
+constexpr Scalar scanned_diameter_cm(const ScannedLog<Scalar>& log, Scalar x_m) {
+  const Scalar at = clamp(x_m, Scalar{0}, log.length_m) / log.length_m;
+  return log.entry_diameter_cm + (log.exit_diameter_cm - log.entry_diameter_cm) * at;
+}
+
+// The tallest cut of the plane `offset_cm` from the axis over [from_m, to_m] of the log:
+// the chord grows with the diameter, which is linear along the log, so the tallest is at
+// one end of the span. Zero when the log is not scanned.
+template <Real Scalar>
+constexpr Scalar tallest_cut_cm(const ScannedLog<Scalar>& log, Scalar offset_cm, Scalar from_m,
+                                Scalar to_m) {
+  if (!(log.length_m > Scalar{0})) {
+    return Scalar{0};
+  }
+  return max(chord_cm(scanned_diameter_cm(log, from_m), offset_cm),
+             chord_cm(scanned_diameter_cm(log, to_m), offset_cm));
+}
+
+// Whether the plane cuts wood over the whole log: a pass that starts or ends in air would
+// read the air as the end of its cut.
+template <Real Scalar>
+constexpr bool plane_in_log(const ScannedLog<Scalar>& log, Scalar offset_cm) {
+  const Scalar narrower = min(log.entry_diameter_cm, log.exit_diameter_cm);
+  return abs(offset_cm) < narrower / Scalar{2};
+}
+
+}  // namespace control

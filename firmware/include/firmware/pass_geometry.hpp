@@ -1,0 +1,49 @@
+// The log and the pass as the operator link gives them (docs/protocol.md): the log as the
+// scanner saw it, with LOADED, and the setworks' plane through it, with START and NEXT.
+// The 5 ms loop keeps them with the cycle, so that a command the cycle refuses changes
+// neither, and the 40 ms loop reads them in each window for the gullet limit.
+#pragma once
+
+#include <cstddef>
+
+#include "control/gullet_limit.hpp"
+#include "firmware/cycle.hpp"
+
+namespace firmware {
+
+// A cycle command's numbers: LOADED's scanned log (length, entry and exit diameters),
+// START's and NEXT's setworks plane; none for the others.
+struct CycleArguments {
+  std::size_t count;
+  float value[3];
+};
+
+// Without a scanned log or a plane the cut's height is unknown, and the gullet limit does
+// not bound the feed.
+struct PassGeometry {
+  control::ScannedLog<float> log;  // length 0: not scanned
+  float offset_cm;                 // the cutting plane's distance from the log's axis
+  bool offset_known;
+};
+
+// Whether the numbers can be taken: a plane must cut the scanned log along all of it.
+constexpr bool admits(const PassGeometry& g, CycleCommand c, const CycleArguments& a) {
+  const bool plane = (c == CycleCommand::start || c == CycleCommand::next_board) && a.count == 1;
+  return !plane || !(g.log.length_m > 0.0F) || control::plane_in_log(g.log, a.value[0]);
+}
+
+// After the cycle has accepted the command. A new log has no plane yet; each pass has the
+// plane it was started with, or none, never the last pass's.
+constexpr void adopt(PassGeometry& g, CycleCommand c, const CycleArguments& a) {
+  if (c == CycleCommand::log_loaded) {
+    g = PassGeometry{};
+    if (a.count == 3) {
+      g.log = {a.value[0], a.value[1], a.value[2]};
+    }
+  } else if (c == CycleCommand::start || c == CycleCommand::next_board) {
+    g.offset_known = a.count == 1;
+    g.offset_cm = g.offset_known ? a.value[0] : 0.0F;
+  }
+}
+
+}  // namespace firmware

@@ -1,0 +1,81 @@
+// The gullet limit and the cut's height from the scanned log: a hand-worked blade, the
+// limit's inverse proportion to the height, its "no limit" cases, and the chord geometry.
+#include "control/gullet_limit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+namespace {
+
+using control::Blade;
+using control::ScannedLog;
+
+// A 1 3/4 in pitch with a 16 mm gullet: 44.5 x 16 / 1.75 = 407 mm^2, at 35 m/s.
+constexpr Blade<double> kBlade{44.5, 407.0, 35.0, 0.6};
+
+TEST(GulletLimit, HoldsTheFilledShareOfTheGulletPerTooth) {
+  // 0.6 x 407 mm^2 over a 300 mm cut is a 0.814 mm bite; 35 m/s over 44.5 mm is 786.5
+  // teeth a second, so 0.640 m/s.
+  const double feed = control::gullet_feed_m_s(kBlade, 30.0);
+  EXPECT_NEAR(feed, 0.6 * 407.0 / 300.0 / 44.5 * 35.0, 1e-12);
+  EXPECT_NEAR(feed, 0.6402, 1e-4);
+  // The bite that feed gives fills exactly the share.
+  const double bite_mm = feed * 44.5 / 35.0;
+  EXPECT_NEAR(bite_mm * 300.0 / 407.0, 0.6, 1e-12);
+}
+
+TEST(GulletLimit, FallsInProportionToTheHeight) {
+  EXPECT_NEAR(control::gullet_feed_m_s(kBlade, 15.0), 2.0 * control::gullet_feed_m_s(kBlade, 30.0),
+              1e-12);
+  Blade<double> faster = kBlade;
+  faster.speed_m_s = 70.0;
+  EXPECT_NEAR(control::gullet_feed_m_s(faster, 30.0), 2.0 * control::gullet_feed_m_s(kBlade, 30.0),
+              1e-12);
+}
+
+TEST(GulletLimit, NoFillOrNoHeightIsNoLimit) {
+  Blade<double> off = kBlade;
+  off.fill = 0.0;
+  EXPECT_EQ(control::gullet_feed_m_s(off, 30.0), 0.0);
+  EXPECT_EQ(control::gullet_feed_m_s(kBlade, 0.0), 0.0);
+  EXPECT_EQ(control::gullet_feed_m_s(kBlade, -3.0), 0.0);
+  EXPECT_EQ(control::gullet_feed_m_s(kBlade, std::numeric_limits<double>::quiet_NaN()), 0.0);
+  off = kBlade;
+  off.fill = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(control::gullet_feed_m_s(off, 30.0), 0.0);
+}
+
+TEST(CutHeight, ChordOfARoundSection) {
+  EXPECT_DOUBLE_EQ(control::chord_cm(40.0, 0.0), 40.0);
+  EXPECT_DOUBLE_EQ(control::chord_cm(10.0, 3.0), 8.0);  // 3-4-5
+  EXPECT_DOUBLE_EQ(control::chord_cm(10.0, -3.0), 8.0);
+  EXPECT_EQ(control::chord_cm(10.0, 5.0), 0.0);
+  EXPECT_EQ(control::chord_cm(10.0, 6.0), 0.0);
+}
+
+TEST(CutHeight, TallestOverASpanIsAtItsThickerEnd) {
+  const ScannedLog<double> log{4.0, 40.0, 46.0};
+  // 1.4 m along: 40 + 6 x 0.35 = 42.1 cm.
+  EXPECT_NEAR(control::tallest_cut_cm(log, 15.0, 1.0, 1.4), control::chord_cm(42.1, 15.0), 1e-12);
+  const ScannedLog<double> reversed{4.0, 46.0, 40.0};
+  EXPECT_NEAR(control::tallest_cut_cm(reversed, 15.0, 1.0, 1.4), control::chord_cm(44.5, 15.0),
+              1e-12);
+  // Past the ends the log is as at its ends.
+  EXPECT_NEAR(control::tallest_cut_cm(log, 0.0, -1.0, 9.0), 46.0, 1e-12);
+  EXPECT_NEAR(control::tallest_cut_cm(log, 0.0, -1.0, -0.5), 40.0, 1e-12);
+}
+
+TEST(CutHeight, AnUnscannedLogHasNoHeight) {
+  EXPECT_EQ(control::tallest_cut_cm(ScannedLog<double>{0.0, 0.0, 0.0}, 5.0, 0.0, 1.0), 0.0);
+}
+
+TEST(CutHeight, APlaneMustCutWoodOverTheWholeLog) {
+  const ScannedLog<double> log{4.0, 40.0, 46.0};
+  EXPECT_TRUE(control::plane_in_log(log, 0.0));
+  EXPECT_TRUE(control::plane_in_log(log, -19.9));
+  EXPECT_FALSE(control::plane_in_log(log, 20.0));  // air at the entry end
+  EXPECT_FALSE(control::plane_in_log(log, -22.0));
+}
+
+}  // namespace

@@ -1,0 +1,28 @@
+// What a mill tells the firmware over the operator link besides the operator's setpoint
+// (docs/protocol.md): the blade on the saw, the log as its scanner measures it at
+// loading, and the setworks' plane with each START and NEXT. All of it is what a real
+// mill knows of its own machine and log; none of it is the plant's load law.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "plant_sim/scenario.hpp"
+
+namespace bench {
+
+// A number as the link's lines carry it: seven significant digits.
+std::string link_number(double v);
+
+// The blade's four parameters from the saw's blade. A saw without one is a mill that
+// does not know its gullets, nor scans its logs: nothing.
+std::vector<std::string> blade_settings(const plant_sim::SawSpec& saw);
+
+// "LOADED length entry exit", the diameters the scanner's largest at each end (an oval
+// stem's height where it is taller than wide); plain "LOADED" on a saw without a blade.
+std::string loaded_line(const plant_sim::Scenario& s);
+
+// "START offset" or "NEXT offset": the command and the plane's distance from the pith.
+std::string pass_line(const std::string& command, double offset_cm);
+
+}  // namespace bench

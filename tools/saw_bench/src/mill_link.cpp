@@ -1,0 +1,41 @@
+#include "bench/mill_link.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace bench {
+
+std::string link_number(double v) {
+  std::ostringstream out;
+  out.precision(7);
+  out << v;
+  return out.str();
+}
+
+std::vector<std::string> blade_settings(const plant_sim::SawSpec& saw) {
+  if (!saw.blade) {
+    return {};
+  }
+  const plant_sim::BladeSpec& b = *saw.blade;
+  return {"SET blade_pitch_mm " + link_number(b.pitch_mm),
+          "SET gullet_area_mm2 " + link_number(b.gullet_area_mm2),
+          "SET blade_speed_m_s " + link_number(b.speed_m_s),
+          "SET gullet_fill " + link_number(b.fill)};
+}
+
+std::string loaded_line(const plant_sim::Scenario& s) {
+  if (!s.saw.blade) {
+    return "LOADED";
+  }
+  const plant_sim::LogSpec& log = s.log;
+  const double largest = std::max(1.0, log.ovality);
+  return "LOADED " + link_number(log.length_m) + " " +
+         link_number(largest * log.entry_diameter_cm) + " " +
+         link_number(largest * log.exit_diameter_cm);
+}
+
+std::string pass_line(const std::string& command, double offset_cm) {
+  return command + " " + link_number(offset_cm);
+}
+
+}  // namespace bench
