@@ -10,8 +10,8 @@ constexpr std::int64_t kReplyTimeoutUs = 100000;
 
 }  // namespace
 
-void CommandRelay::forward(CycleCommand command, const CycleArguments& arguments,
-                           hal::Clock& clock, LinkTransmitter& tx) {
+void CommandRelay::forward(CycleCommand command, const CycleArguments& arguments, hal::Clock& clock,
+                           LinkTransmitter& tx) {
   pending_id_ = next_id_++;
   if (!requests_.push({pending_id_, command, arguments})) {
     tx.error(ErrorCode::busy, "busy");

@@ -33,25 +33,47 @@ float measured_lag_s(const LoadSample& s, const Config& c) {
 }
 
 // The gullet limit (control/gullet_limit.hpp) as a speed, over the tallest cut from the
-// blade to a braking distance ahead of it (the tail warning's, from the feed limit), so
-// that the carriage is down to a taller section's limit when the blade reaches it. 0: no
-// limit, the pass's height not being known.
+// blade to where it is two windows on at the feed limit: this window's bound and the
+// speed loop's answer to it. The scanned log is a cone, so the height changes smoothly
+// and slowly (1 % over that distance on a steep taper), and the feed follows a falling
+// limit far inside its fall rate. 0: no limit, the pass's height not being known.
 float gullet_rpm(const TickWindow& w, const Config& c) {
   const PassGeometry& g = w.pass;
   if (!g.offset_known) {
     return 0.0F;
   }
-  const float height_cm = control::tallest_cut_cm(g.log, g.offset_cm, w.cut_position_m,
-                                                  w.cut_position_m + c.tail_warning_m);
+  const float ahead_m = c.max_cut_feed_m_min / 60.0F * 2.0F * kDt;
+  const float height_cm =
+      control::tallest_cut_cm(g.log, g.offset_cm, w.cut_position_m, w.cut_position_m + ahead_m);
   const control::Blade<float> blade{c.blade_pitch_mm, c.gullet_area_mm2, c.blade_speed_m_s,
                                     c.gullet_fill};
-  return rpm_from_m_min(control::gullet_feed_m_s(blade, height_cm) * 60.0F, c.feed_per_rpm_m_s);
+  // The carriage runs up to 1 % over its reference where a knot's drag lets go, and the
+  // reference follows the falling limit a window late: the bound is held that far under.
+  constexpr float kTracking = 0.98F;
+  return kTracking *
+         rpm_from_m_min(control::gullet_feed_m_s(blade, height_cm) * 60.0F, c.feed_per_rpm_m_s);
 }
 
 }  // namespace
 
 void FeedControl::set_limits(const Config& c) {
   pid_.set_limits(feed_limits(c));
+}
+
+// The feed limit, and the gullet's below it where it is known. The feed comes up to the
+// gullet's bound as a planned move does, its rise shrinking with the gap: a speed PI
+// that follows a ramp runs past where the ramp stops (5 % at the 2 m/s^2 of the feed's
+// rise, measured on small-spruce), and past the gullet's bound is a spill.
+control::OutputLimits<float> FeedControl::cut_limits(const Config& c) const {
+  constexpr float kApproach = 0.4F;  // of the gap to the bound, per window
+  control::OutputLimits<float> limits = feed_limits(c);
+  if (gullet_rpm_ > 0.0F && gullet_rpm_ < limits.maximum) {
+    limits.maximum = control::max(limits.minimum, gullet_rpm_);
+    const float gap_rpm = limits.maximum - pid_.output();
+    limits.max_rise =
+        control::clamp(kApproach * gap_rpm, kApproach * limits.max_rise * 0.1F, limits.max_rise);
+  }
+  return limits;
 }
 
 // The entry guard: the entry feed is constant unless even it would overload the saw (a
@@ -85,12 +107,7 @@ void FeedControl::set_limits(const Config& c) {
                                                          float kj_before,
                                                          control::SelfTuner<float>& tuner) {
   const float error = s.setpoint_a - s.load_current_a;
-  // The feed limit, and the gullet's below it where it is known.
-  control::OutputLimits<float> limits = feed_limits(c);
-  if (gullet_rpm_ > 0.0F) {
-    limits.maximum = control::max(limits.minimum, control::min(limits.maximum, gullet_rpm_));
-  }
-  pid_.set_limits(limits);
+  pid_.set_limits(cut_limits(c));
   if (s.previous != CycleState::cut) {
     // Bumpless: the PID continues from the feed the carriage has now.
     pid_.switch_in(w.speed_reference_rpm, error);

@@ -19,3 +19,4 @@ saw_add_test(bench_log_features_test SOURCES log_features_test.cpp LIBS bench_co
 saw_add_test(bench_scenarios_test SOURCES scenarios_test.cpp LIBS bench_core)
 saw_add_test(bench_passes_test SOURCES passes_test.cpp LIBS bench_core)
 saw_add_test(bench_whole_log_draw_test SOURCES whole_log_draw_test.cpp LIBS bench_core)
+saw_add_test(bench_gullet_test SOURCES gullet_test.cpp LIBS bench_core)

@@ -53,6 +53,30 @@ TEST(Oracle, ATaperedLogIntegratesInClosedForm) {
   EXPECT_NEAR(bench::oracle_cut_time_s(log, no_entry), expected, 1e-7);
 }
 
+// A 1 3/4 in pitch, 407 mm^2 gullets, 35 m/s, filled to 0.6 at most.
+constexpr plant_sim::BladeSpec kBlade{44.5, 407.0, 35.0, 0.6};
+
+TEST(Oracle, TheGulletsCapASoftLogBelowTheMotor) {
+  // Hardness 0.5: the motor would allow 2 x 0.489 m/s; the gullets 0.6 x 407 / 300 mm
+  // bite, 0.640 m/s.
+  const plant_sim::LogProfile log(uniform_log(2.0, 30.0), kKappa * 0.5);
+  RunLimits limits = kLimits;
+  limits.blade = kBlade;
+  const double gullet_m_s = 0.6 * 407.0 / 300.0 / 44.5 * 35.0;
+  EXPECT_NEAR(bench::oracle_speed_m_s(log, limits, 1.0), gullet_m_s, 1e-12);
+  EXPECT_NEAR(bench::oracle_cut_time_s(log, limits), 0.15 / (8.0 / 60.0) + 1.85 / gullet_m_s, 1e-9);
+  // Without the blade, the motor's.
+  EXPECT_NEAR(bench::oracle_speed_m_s(log, kLimits, 1.0), kFeedPerRpmMS * 17.9 / (kKappa * 15.0),
+              1e-12);
+}
+
+TEST(Oracle, TheGulletsDoNotBindWhereTheMotorIsTheTighter) {
+  const plant_sim::LogProfile log(uniform_log(2.0, 30.0), kKappa);  // 0.489 < 0.640 m/s
+  RunLimits limits = kLimits;
+  limits.blade = kBlade;
+  EXPECT_DOUBLE_EQ(bench::oracle_cut_time_s(log, limits), bench::oracle_cut_time_s(log, kLimits));
+}
+
 // A carriage at a steady 0.5 m/s from 0.5 m before the face to 5 cm past the end,
 // sampled every millisecond, with the current at the limit but for a 2 A excess over
 // [1.0, 1.2) m and an estimate 10 % high.
@@ -90,6 +114,25 @@ TEST(Metrics, ASteadyCutHasTheFiguresWorkedOutByHand) {
   EXPECT_NEAR(m.current_rms_error_a, std::sqrt(4.0 * 0.2 / 1.55), 5e-3);
   EXPECT_NEAR(m.kj_rms_rel_error, 0.1, 1e-9);
   EXPECT_NEAR(m.overtravel_m, 0.05, 1e-9);
+}
+
+TEST(Metrics, TheGulletsFillAsTheBiteOverTheirArea) {
+  const plant_sim::LogProfile log(uniform_log(2.0, 30.0), kKappa);
+  RunLimits limits = kLimits;
+  limits.blade = kBlade;
+  // 0.5 m/s at 35 m/s over 44.5 mm is a 0.636 mm bite, 190.7 mm^2 of a 300 mm cut: 0.469
+  // of the gullet, under its 0.6 all along.
+  const auto m = bench::compute_metrics(steady_trace(2.0, 2.05), log, limits);
+  EXPECT_NEAR(m.gullet_fill_peak, 0.5 / 35.0 * 44.5 * 300.0 / 407.0, 1e-12);
+  EXPECT_EQ(m.gullet_over_m, 0.0);
+  // A smaller gullet, 300 mm^2, fills to 0.636 over all 2 m of the cut.
+  limits.blade->gullet_area_mm2 = 300.0;
+  const auto small = bench::compute_metrics(steady_trace(2.0, 2.05), log, limits);
+  EXPECT_NEAR(small.gullet_fill_peak, 0.5 / 35.0 * 44.5, 1e-12);
+  EXPECT_NEAR(small.gullet_over_m, 2.0, 1e-3);
+  // Without a blade nothing is reported.
+  const auto none = bench::compute_metrics(steady_trace(2.0, 2.05), log, kLimits);
+  EXPECT_EQ(none.gullet_fill_peak, 0.0);
 }
 
 TEST(Metrics, ACutThatStopsShortIsNotComplete) {

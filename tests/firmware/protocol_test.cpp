@@ -185,7 +185,8 @@ TEST_F(Protocol, TheScannedLogAndThePlaneSetTheGulletLimit) {
   const auto gullet = [&] {
     const std::string status = sim_.command("STATUS");
     const std::size_t at = status.find(" gullet_m_min=");
-    return at == std::string::npos ? status : status.substr(at + 14, status.find(' ', at + 1) - at - 14);
+    return at == std::string::npos ? status
+                                   : status.substr(at + 14, status.find(' ', at + 1) - at - 14);
   };
   EXPECT_EQ(gullet(), "none");
   EXPECT_EQ(sim_.command("LOADED 4 40 46"), "OK");
@@ -197,8 +198,8 @@ TEST_F(Protocol, TheScannedLogAndThePlaneSetTheGulletLimit) {
   sim_.run_for_ms(200);
   // Before the face the tallest cut ahead is the entry end's chord, 2 sqrt(20^2 - 15^2) =
   // 26.46 cm: a 0.923 mm bite fills 0.6 of 407 mm^2, and 35 m/s over a 44.5 mm pitch
-  // makes that 0.726 m/s.
-  EXPECT_EQ(gullet(), "43.6");
+  // makes that 0.726 m/s, held 2 % under for the speed loop.
+  EXPECT_EQ(gullet(), "42.7");
   EXPECT_EQ(sim_.command("STOP"), "OK");
   sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 3.0);
   EXPECT_EQ(sim_.command("HOME"), "OK");

@@ -182,6 +182,29 @@ const Mutation kMutations[] = {
      [](J& j) {
        j["log"]["setworks"] = {{"first_offset_cm", 11.5}, {"boards_cm", {5.0}}, {"kerf_cm", 0.4}};
      }},
+    {"saw.blade", [](J& j) { j["saw"]["blade"] = 44.5; }},
+    {"saw.blade.fill",
+     [](J& j) {
+       j["saw"]["blade"] = {{"pitch_mm", 44.5}, {"gullet_area_mm2", 407.0}, {"speed_m_s", 35.0}};
+     }},
+    {"saw.blade.fill",
+     [](J& j) {
+       j["saw"]["blade"] = {
+           {"pitch_mm", 44.5}, {"gullet_area_mm2", 407.0}, {"speed_m_s", 35.0}, {"fill", 1.2}};
+     }},
+    {"saw.blade.pitch_mm",
+     [](J& j) {
+       j["saw"]["blade"] = {
+           {"pitch_mm", 2.0}, {"gullet_area_mm2", 407.0}, {"speed_m_s", 35.0}, {"fill", 0.6}};
+     }},
+    {"saw.blade.tpi",
+     [](J& j) {
+       j["saw"]["blade"] = {{"pitch_mm", 44.5},
+                            {"gullet_area_mm2", 407.0},
+                            {"speed_m_s", 35.0},
+                            {"fill", 0.6},
+                            {"tpi", 0.6}};
+     }},
     {"(top level)", [](J& j) { j = J::array(); }},
 };
 
@@ -202,6 +225,25 @@ TEST(ScenarioLoader, OptionalFieldsAreOptionalAndProfilesLoad) {
   const auto provoking = plant_sim::parse_scenario(j.dump());
   ASSERT_TRUE(provoking.scenario) << provoking.error;
   EXPECT_EQ(provoking.scenario->expected_faults, std::vector<std::string>{"saw_jam"});
+}
+
+// The named small softwood log carries its blade; a saw without one has none.
+TEST(ScenarioLoader, ABladeIsOptionalAndLoadsWhole) {
+  EXPECT_FALSE(plant_sim::parse_scenario(paper_json().dump()).scenario->saw.blade);
+  const auto load = plant_sim::load_scenario_file(std::string(SAW_SOURCE_DIR) +
+                                                  "/tools/scenarios/small-spruce.json");
+  ASSERT_TRUE(load.scenario) << load.error;
+  ASSERT_TRUE(load.scenario->saw.blade);
+  const plant_sim::BladeSpec& b = *load.scenario->saw.blade;
+  EXPECT_DOUBLE_EQ(b.pitch_mm, 44.5);
+  EXPECT_DOUBLE_EQ(b.gullet_area_mm2, 407.0);
+  EXPECT_DOUBLE_EQ(b.speed_m_s, 35.0);
+  EXPECT_DOUBLE_EQ(b.fill, 0.6);
+  // At its own limit a feed fills exactly its share: 0.6 x 407 mm^2 over 240 mm is a
+  // 1.0175 mm bite, 0.800 m/s at 35 m/s over a 44.5 mm pitch.
+  EXPECT_NEAR(b.feed_limit_m_s(24.0), 0.6 * 407.0 / 240.0 / 44.5 * 35.0, 1e-12);
+  EXPECT_NEAR(b.fill_of(b.feed_limit_m_s(24.0), 24.0), 0.6, 1e-12);
+  EXPECT_NEAR(b.fill_of(0.5 * b.feed_limit_m_s(24.0), 24.0), 0.3, 1e-12);
 }
 
 // The named whole log: every key of the whole log, and its passes.

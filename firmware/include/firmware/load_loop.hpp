@@ -61,6 +61,7 @@ class FeedControl {
   void step_cut(const TickWindow& w, const LoadSample& s, const Config& c, float estimate,
                 float kj_before, control::SelfTuner<float>& tuner);
   void step_entry(const LoadSample& s, const Config& c, float estimate);
+  control::OutputLimits<float> cut_limits(const Config& c) const;
   void back_off(const LoadSample& s, const Config& c, float error, float kj_before, float kj);
   void first_rise(const LoadSample& s, const Config& c, float error, float kj);
   bool excited_in_wood(const TickWindow& w, const LoadSample& s);

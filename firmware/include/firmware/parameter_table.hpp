@@ -225,8 +225,7 @@ inline constexpr ParameterInfo kParameters[] = {
     {"jam_current_a", "A", field(&Config::jam_current_a), 10.0F, 400.0F, Takes::effect_now},
     {"overload_hold_s", "s", field(&Config::overload_hold_s), 0.2F, 30.0F, Takes::effect_now},
     {"blade_pitch_mm", "mm", field(&Config::blade_pitch_mm), 10.0F, 120.0F, Takes::effect_now},
-    {"gullet_area_mm2", "mm2", field(&Config::gullet_area_mm2), 20.0F, 3000.0F,
-     Takes::effect_now},
+    {"gullet_area_mm2", "mm2", field(&Config::gullet_area_mm2), 20.0F, 3000.0F, Takes::effect_now},
     {"blade_speed_m_s", "m/s", field(&Config::blade_speed_m_s), 5.0F, 80.0F, Takes::effect_now},
     {"gullet_fill", "-", field(&Config::gullet_fill), 0.0F, 0.9F, Takes::effect_now},
 };

@@ -102,6 +102,24 @@ void sensor_errors(const json& j, SensorSpec& s) {
   s.tach_noise_rpm = optional_number(j, "sensors", "tach_noise_rpm", 0.0, 0.0, 50.0);
 }
 
+// The saw: its four required keys, the motor's optional ones and the blade.
+SawSpec saw_spec(const json& saw) {
+  SawSpec s;
+  reject_unknown_keys(
+      saw, "saw",
+      {"current_limit_a", "no_load_current_a", "load_coefficient_a_per_rpm_cm",
+       "load_time_constant_s", "model", "rated_current_a", "rated_output_w", "rated_speed_rpm",
+       "line_voltage_v", "ripple_fraction", "cutting_w_per_a", "blade"});
+  s.current_limit_a = number_at(saw, "saw", "current_limit_a", 0.0, 100.0, true);
+  s.no_load_current_a = number_at(saw, "saw", "no_load_current_a", 0.0, 100.0);
+  s.load_coefficient_a_per_rpm_cm =
+      number_at(saw, "saw", "load_coefficient_a_per_rpm_cm", 0.0, 1.0, true);
+  s.load_time_constant_s = number_at(saw, "saw", "load_time_constant_s", 0.001, 10.0);
+  saw_motor(saw, s);
+  s.blade = blade(saw);
+  return s;
+}
+
 Scenario parse(const json& root) {
   if (!root.is_object()) {
     fail("(top level)", "must be an object");
@@ -125,19 +143,7 @@ Scenario parse(const json& root) {
   s.log.knots = knots(log, s.log.length_m);
   whole_log(log, s.log);
 
-  const json& saw = object_at(root, "", "saw");
-  reject_unknown_keys(saw, "saw",
-                      {"current_limit_a", "no_load_current_a", "load_coefficient_a_per_rpm_cm",
-                       "load_time_constant_s", "model", "rated_current_a", "rated_output_w",
-                       "rated_speed_rpm", "line_voltage_v", "ripple_fraction", "cutting_w_per_a",
-                       "blade"});
-  s.saw.current_limit_a = number_at(saw, "saw", "current_limit_a", 0.0, 100.0, true);
-  s.saw.no_load_current_a = number_at(saw, "saw", "no_load_current_a", 0.0, 100.0);
-  s.saw.load_coefficient_a_per_rpm_cm =
-      number_at(saw, "saw", "load_coefficient_a_per_rpm_cm", 0.0, 1.0, true);
-  s.saw.load_time_constant_s = number_at(saw, "saw", "load_time_constant_s", 0.001, 10.0);
-  saw_motor(saw, s.saw);
-  s.saw.blade = blade(saw);
+  s.saw = saw_spec(object_at(root, "", "saw"));
 
   const json& sensors = object_at(root, "", "sensors");
   reject_unknown_keys(

@@ -326,8 +326,8 @@ class CaseRun {
       const double took_s = (now_ms() - t0) / 1e3;
       const double reference_s = reference_cycle_s(nominal_);
       if (std::abs(took_s - reference_s) > kCycleTimeTolerance * reference_s) {
-        fail("the next cycle took " + link_number(took_s) + " s, a normal one " + link_number(reference_s) +
-             " s");
+        fail("the next cycle took " + link_number(took_s) + " s, a normal one " +
+             link_number(reference_s) + " s");
       }
     }
     saw_.on_step([this] { watch(); });

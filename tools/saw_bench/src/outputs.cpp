@@ -156,6 +156,30 @@ void add_floors(const RunResult& r, nlohmann::json& j) {
   j["floor_operator_acceleration_m_s2"] = r.operator_acceleration_m_s2;
 }
 
+nlohmann::json saw_json(const plant_sim::SawSpec& saw) {
+  nlohmann::json j = {
+      {"current_limit_a", saw.current_limit_a},
+      {"no_load_current_a", saw.no_load_current_a},
+      {"load_coefficient_a_per_rpm_cm", saw.load_coefficient_a_per_rpm_cm},
+      {"load_time_constant_s", saw.load_time_constant_s},
+      {"model", saw.model == plant_sim::SawModel::induction ? "induction" : "first-order"},
+      {"rated_current_a", saw.rated_current_a},
+      {"rated_output_w", saw.rated_output_w},
+      {"rated_speed_rpm", saw.rated_speed_rpm},
+      {"line_voltage_v", saw.line_voltage_v},
+      {"ripple_fraction", saw.ripple_fraction}};
+  if (saw.cutting_w_per_a > 0.0) {
+    j["cutting_w_per_a"] = saw.cutting_w_per_a;
+  }
+  if (saw.blade) {
+    j["blade"] = {{"pitch_mm", saw.blade->pitch_mm},
+                  {"gullet_area_mm2", saw.blade->gullet_area_mm2},
+                  {"speed_m_s", saw.blade->speed_m_s},
+                  {"fill", saw.blade->fill}};
+  }
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json summary_json(const RunResult& r, const plant_sim::Scenario& s, Controller c,
@@ -185,6 +209,11 @@ nlohmann::json summary_json(const RunResult& r, const plant_sim::Scenario& s, Co
   j["mean_feed_m_min"] = m.mean_feed_m_min;
   j["overtravel_m"] = m.overtravel_m;
   j["cut_limit_a"] = r.limits.oracle_limit_a();
+  if (r.limits.blade) {
+    j["gullet_fill_peak"] = m.gullet_fill_peak;
+    j["gullet_fill_limit"] = r.limits.blade->fill;
+    j["gullet_over_m"] = m.gullet_over_m;
+  }
   if (r.floor_computed) {
     add_floors(r, j);
   }
@@ -226,26 +255,7 @@ nlohmann::json scenario_json(const plant_sim::Scenario& s) {
         {{"at_m", k.at_m}, {"length_m", k.length_m}, {"hardness", k.hardness}});
   }
   add_whole_log_keys(s.log, j["log"]);
-  const plant_sim::SawSpec& saw = s.saw;
-  j["saw"] = {{"current_limit_a", saw.current_limit_a},
-              {"no_load_current_a", saw.no_load_current_a},
-              {"load_coefficient_a_per_rpm_cm", saw.load_coefficient_a_per_rpm_cm},
-              {"load_time_constant_s", saw.load_time_constant_s},
-              {"model", saw.model == plant_sim::SawModel::induction ? "induction" : "first-order"},
-              {"rated_current_a", saw.rated_current_a},
-              {"rated_output_w", saw.rated_output_w},
-              {"rated_speed_rpm", saw.rated_speed_rpm},
-              {"line_voltage_v", saw.line_voltage_v},
-              {"ripple_fraction", saw.ripple_fraction}};
-  if (saw.cutting_w_per_a > 0.0) {
-    j["saw"]["cutting_w_per_a"] = saw.cutting_w_per_a;
-  }
-  if (saw.blade) {
-    j["saw"]["blade"] = {{"pitch_mm", saw.blade->pitch_mm},
-                         {"gullet_area_mm2", saw.blade->gullet_area_mm2},
-                         {"speed_m_s", saw.blade->speed_m_s},
-                         {"fill", saw.blade->fill}};
-  }
+  j["saw"] = saw_json(s.saw);
   const plant_sim::SensorSpec& e = s.sensors;
   j["sensors"] = {
       {"current_noise_a", e.current_noise_a},

@@ -13,8 +13,9 @@ namespace bench {
 
 namespace {
 
-// The passes' metrics taken together: times and overcurrents summed, the highest peak
-// and overtravel, the rest weighted by cut time.
+// The passes' metrics taken together: times, overcurrents and the distances over the
+// gullet limit summed, the highest peak, gullet fill and overtravel, the rest weighted by
+// cut time.
 Metrics merged_metrics(const std::vector<const Metrics*>& passes) {
   Metrics m;
   m.cut_complete = !passes.empty();
@@ -28,6 +29,8 @@ Metrics merged_metrics(const std::vector<const Metrics*>& passes) {
     m.overcurrent_a_s += p->overcurrent_a_s;
     m.current_peak_a = std::max(m.current_peak_a, p->current_peak_a);
     m.overtravel_m = std::max(m.overtravel_m, p->overtravel_m);
+    m.gullet_fill_peak = std::max(m.gullet_fill_peak, p->gullet_fill_peak);
+    m.gullet_over_m += p->gullet_over_m;
     rms_sq += p->current_rms_error_a * p->current_rms_error_a * p->cut_time_s;
     kj_sq += p->kj_rms_rel_error * p->kj_rms_rel_error * p->cut_time_s;
     feed += p->mean_feed_m_min * p->cut_time_s;
@@ -71,6 +74,8 @@ Breakdown breakdown(const std::vector<RunResult>& passes, const plant_sim::Scena
   b.throughput_ratio = m.throughput_ratio;
   b.overcurrent_a_s = m.overcurrent_a_s;
   b.current_peak_a = m.current_peak_a;
+  b.gullet_fill_peak = m.gullet_fill_peak;
+  b.gullet_over_m = m.gullet_over_m;
   b.floor_cut_time_s = floor.cut_time_s;
   b.floor_overcurrent_a_s = floor.overcurrent_a_s;
   b.floor_peak_a = floor.current_peak_a;
@@ -176,6 +181,11 @@ nlohmann::json breakdown_json(const std::vector<RunResult>& passes, const plant_
               {"floor_overcurrent_a_s", b.floor_overcurrent_a_s},
               {"floor_peak_a", b.floor_peak_a},
               {"faults", b.faults}};
+  if (s.saw.blade) {
+    j["log"]["gullet_fill_peak"] = b.gullet_fill_peak;
+    j["log"]["gullet_fill_limit"] = s.saw.blade->fill;
+    j["log"]["gullet_over_m"] = b.gullet_over_m;
+  }
   const std::string why = breakdown_verdict(passes, s);
   j["passed"] = why.empty();
   if (!why.empty()) {

@@ -102,7 +102,8 @@ std::vector<std::string> controller_setup(Controller c, const plant_sim::Scenari
       // overload level. Under the firmware's own 4 s the search runs the motor at 1.6
       // times its rating through whole logs (docs/bench.md, "The constant feed").
       return {"SET monitor_feed_m_min " + link_number(constant_feed),
-              "SET overcurrent_time_s " + link_number(detail::kConstantFeedOverloadS), "MONITOR ON"};
+              "SET overcurrent_time_s " + link_number(detail::kConstantFeedOverloadS),
+              "MONITOR ON"};
     case Controller::paper_literal:
       // Let the erratum's small K_j through instead of clamping it at kj_min.
       return {"SET kj_min_a_per_rpm 0.0005", "SET paper_literal_model 1"};

@@ -23,6 +23,8 @@ struct Breakdown {
   double throughput_ratio = 0.0;
   double overcurrent_a_s = 0.0;
   double current_peak_a = 0.0;
+  double gullet_fill_peak = 0.0;  // with a blade: the fullest gullet, over every pass
+  double gullet_over_m = 0.0;     // and the distance cut over its limit, summed
   double floor_cut_time_s = 0.0;
   double floor_throughput_ratio = 0.0;
   double floor_overcurrent_a_s = 0.0;
