@@ -1,5 +1,6 @@
 saw_add_test(text_test SOURCES text_test.cpp LIBS firmware)
 saw_add_test(cycle_test SOURCES cycle_test.cpp LIBS firmware)
+saw_add_test(pass_geometry_test SOURCES pass_geometry_test.cpp LIBS firmware)
 saw_add_test(motion_test SOURCES motion_test.cpp LIBS firmware)
 saw_add_test(load_meter_test SOURCES load_meter_test.cpp LIBS firmware)
 saw_add_test(motor_protection_test SOURCES motor_protection_test.cpp LIBS firmware)

@@ -104,6 +104,68 @@ TEST(FeedControl, TheCutStartsBumplesslyFromTheCarriagesFeed) {
   EXPECT_LE(f.feed_rpm() - entry, firmware::feed_limits(kConfig).max_rise + 1e-3F);
 }
 
+// The gullet limit bounds the cut's feed where the window knows the pass's height: a
+// light load (the PID wants more) rises to the bound, approaches it by a shrinking share
+// of the gap, and never passes it; without the plane there is no bound.
+float gullet_bound_rpm(const Config& c, float height_cm) {
+  const control::Blade<float> b{c.blade_pitch_mm, c.gullet_area_mm2, c.blade_speed_m_s,
+                                c.gullet_fill};
+  return 0.98F * firmware::rpm_from_m_min(control::gullet_feed_m_s(b, height_cm) * 60.0F,
+                                          c.feed_per_rpm_m_s);
+}
+
+TEST(FeedControl, TheGulletLimitBoundsTheCutsFeed) {
+  FeedControl f;
+  auto t = tuner();
+  TickWindow w = window(CycleState::cut, 200.0F);
+  w.cut_position_m = 1.0F;
+  w.pass.log = {3.0F, 26.0F, 26.0F};  // a cylinder: 26 cm through the pith all along
+  w.pass.offset_known = true;
+  const float bound = gullet_bound_rpm(kConfig, 26.0F);  // 48.3 m/min, 821 rpm
+  float rpm = 200.0F;
+  float last_step = 1e9F;
+  for (int i = 0; i < 100; ++i) {
+    w.speed_reference_rpm = rpm;
+    f.step(w,
+           {CycleState::cut, i == 0 ? CycleState::entry : CycleState::cut, 5.0F, rpm, kSetpoint,
+            kLagS, false, rpm},
+           kConfig, t);
+    EXPECT_LE(f.feed_rpm(), bound * 1.0001F) << i;
+    if (rpm > 0.8F * bound) {
+      EXPECT_LE(f.feed_rpm() - rpm, last_step + 1e-3F) << i;  // the rise shrinks near it
+      last_step = f.feed_rpm() - rpm;
+    }
+    rpm = f.feed_rpm();
+  }
+  EXPECT_NEAR(rpm, bound, 0.01F * bound);
+  EXPECT_NEAR(f.gullet_limit_rpm(), bound, 1e-3F * bound);
+  // The plane unknown: the feed limit alone.
+  w.pass.offset_known = false;
+  for (int i = 0; i < 100; ++i) {
+    w.speed_reference_rpm = rpm;
+    f.step(w, {CycleState::cut, CycleState::cut, 5.0F, rpm, kSetpoint, kLagS, false, rpm}, kConfig,
+           t);
+    rpm = f.feed_rpm();
+  }
+  EXPECT_EQ(f.gullet_limit_rpm(), 0.0F);
+  EXPECT_NEAR(rpm, firmware::feed_limits(kConfig).maximum, 1e-3F);
+}
+
+TEST(FeedControl, TheGulletBoundLooksAheadOfTheBlade) {
+  FeedControl f;
+  auto t = tuner();
+  TickWindow w = window(CycleState::cut, 300.0F);
+  w.pass.log = {2.0F, 20.0F, 40.0F};  // 1 cm of diameter every 10 cm
+  w.pass.offset_known = true;
+  w.cut_position_m = 1.0F;
+  f.step(w, {CycleState::cut, CycleState::entry, 5.0F, 300.0F, kSetpoint, kLagS, false, 300.0F},
+         kConfig, t);
+  // Two windows at 80 m/min ahead, 0.107 m: the diameter there is 31.07 cm.
+  const float ahead_m = kConfig.max_cut_feed_m_min / 60.0F * 0.08F;
+  EXPECT_NEAR(f.gullet_limit_rpm(), gullet_bound_rpm(kConfig, 30.0F + 10.0F * ahead_m),
+              1e-3F * f.gullet_limit_rpm());
+}
+
 // The cut's first rise, on a measure that shows the load three windows late: through a
 // slow transducer the PID does not take the feed past setpoint / K_j (the estimate of
 // that window) before the load is in the setpoint band; on a measure without that lag it

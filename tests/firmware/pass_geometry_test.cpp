@@ -1,0 +1,65 @@
+// The log and the pass as the link's commands give them (firmware/pass_geometry.hpp): what
+// each cycle command's numbers change, and the plane that misses the scanned log.
+#include "firmware/pass_geometry.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using firmware::CycleArguments;
+using firmware::CycleCommand;
+using firmware::PassGeometry;
+
+constexpr CycleArguments kNone{0, {}};
+constexpr CycleArguments kLog{3, {4.0F, 40.0F, 46.0F}};
+
+CycleArguments plane(float s) {
+  return {1, {s, 0.0F, 0.0F}};
+}
+
+TEST(PassGeometry, LoadedTakesTheScannedLogAndForgetsThePlane) {
+  PassGeometry g{};
+  firmware::adopt(g, CycleCommand::log_loaded, kLog);
+  EXPECT_FLOAT_EQ(g.log.length_m, 4.0F);
+  EXPECT_FLOAT_EQ(g.log.entry_diameter_cm, 40.0F);
+  EXPECT_FLOAT_EQ(g.log.exit_diameter_cm, 46.0F);
+  firmware::adopt(g, CycleCommand::start, plane(15.0F));
+  EXPECT_TRUE(g.offset_known);
+  EXPECT_FLOAT_EQ(g.offset_cm, 15.0F);
+  // A plain LOADED: a log the scanner did not see, and no plane.
+  firmware::adopt(g, CycleCommand::log_loaded, kNone);
+  EXPECT_EQ(g.log.length_m, 0.0F);
+  EXPECT_FALSE(g.offset_known);
+}
+
+TEST(PassGeometry, EachPassHasItsOwnPlaneOrNone) {
+  PassGeometry g{};
+  firmware::adopt(g, CycleCommand::log_loaded, kLog);
+  firmware::adopt(g, CycleCommand::start, plane(15.0F));
+  firmware::adopt(g, CycleCommand::next_board, plane(9.6F));
+  EXPECT_FLOAT_EQ(g.offset_cm, 9.6F);
+  firmware::adopt(g, CycleCommand::next_board, kNone);
+  EXPECT_FALSE(g.offset_known);
+  // Nothing else touches them.
+  firmware::adopt(g, CycleCommand::next_board, plane(-3.0F));
+  for (CycleCommand c : {CycleCommand::hold, CycleCommand::resume, CycleCommand::stop,
+                         CycleCommand::home, CycleCommand::last_board}) {
+    firmware::adopt(g, c, kNone);
+  }
+  EXPECT_TRUE(g.offset_known);
+  EXPECT_FLOAT_EQ(g.offset_cm, -3.0F);
+  EXPECT_FLOAT_EQ(g.log.length_m, 4.0F);
+}
+
+TEST(PassGeometry, APlaneMustCutTheScannedLogAllAlong) {
+  PassGeometry g{};
+  EXPECT_TRUE(firmware::admits(g, CycleCommand::start, plane(60.0F)));  // nothing scanned
+  firmware::adopt(g, CycleCommand::log_loaded, kLog);
+  EXPECT_TRUE(firmware::admits(g, CycleCommand::start, plane(19.9F)));
+  EXPECT_FALSE(firmware::admits(g, CycleCommand::start, plane(20.0F)));  // air at 40 cm
+  EXPECT_FALSE(firmware::admits(g, CycleCommand::next_board, plane(-21.0F)));
+  EXPECT_TRUE(firmware::admits(g, CycleCommand::next_board, kNone));
+  EXPECT_TRUE(firmware::admits(g, CycleCommand::log_loaded, kLog));
+}
+
+}  // namespace
