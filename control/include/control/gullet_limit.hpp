@@ -20,9 +20,12 @@ struct Blade {
 
 // The fastest feed [m/s] whose bite fills `fill` of the gullet in a cut `height_cm` tall.
 // Zero when there is no limit: the fill is 0, or the height is unknown (not positive).
+// A NaN is tested by its bits first: an ordered comparison with one raises the invalid
+// exception, which the host-asan tests trap.
 template <Real Scalar>
 constexpr Scalar gullet_feed_m_s(const Blade<Scalar>& b, Scalar height_cm) {
-  if (!(b.fill > Scalar{0}) || !(height_cm > Scalar{0}) || !(b.pitch_mm > Scalar{0})) {
+  if (!is_finite(b.fill) || !is_finite(height_cm) || !is_finite(b.pitch_mm) ||
+      !(b.fill > Scalar{0}) || !(height_cm > Scalar{0}) || !(b.pitch_mm > Scalar{0})) {
     return Scalar{0};
   }
   constexpr Scalar kMmPerCm = 10;
