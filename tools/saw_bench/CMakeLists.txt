@@ -3,7 +3,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 add_library(bench_core STATIC
-  src/qemu_saw.cpp src/metrics.cpp src/constant_feed.cpp src/constant_feed_run.cpp src/run.cpp src/true_gain.cpp
+  src/qemu_saw.cpp src/metrics.cpp src/knot_metrics.cpp src/knot_report.cpp src/constant_feed.cpp src/constant_feed_run.cpp src/run.cpp src/true_gain.cpp
   src/speed_lag_truth.cpp src/causal_floor.cpp
   src/machine_spread.cpp
   src/cli.cpp src/log_features.cpp src/whole_log_draw.cpp src/outputs.cpp src/population.cpp src/qemu_link.cpp

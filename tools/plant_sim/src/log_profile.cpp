@@ -99,6 +99,18 @@ double LogProfile::kj_a_per_rpm(double x_m) const {
   return kappa_ * hardness(x_m) * height_cm;
 }
 
+double LogProfile::knot_excess(double x_m) const {
+  if (!in_wood(x_m)) {
+    return 0.0;
+  }
+  double branches = 1.0;
+  if (step_m_ > 0.0) {
+    const double wood = table_at(wood_kj_, x_m);
+    branches = wood > 0.0 ? table_at(kj_, x_m) / wood : 1.0;
+  }
+  return std::max(0.0, branches * knot_factor(x_m) - 1.0);
+}
+
 double LogProfile::max_kj_a_per_rpm(bool with_knots) const {
   const auto kj = [&](double x) {
     const double h = log_.hardness * profile_factor(x) * (with_knots ? knot_factor(x) : 1.0);

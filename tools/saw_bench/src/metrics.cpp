@@ -164,6 +164,11 @@ Metrics compute_metrics(const std::vector<Sample>& trace, const plant_sim::LogPr
   if (limits.blade) {
     add_gullet_metrics(trace, cut.start, last, log, *limits.blade, m);
   }
+  m.knots = knot_spans(log);
+  judge_knots(trace, cut.start, last, limits, m.knots);
+  for (const KnotEvent& k : m.knots) {
+    m.knot_totals.add(k);
+  }
   if (m.cut_complete) {
     m.overtravel_m = overtravel_m(trace, cut.end, length);
   }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bench/causal_floor.hpp"
+#include "bench/knot_report.hpp"
 #include "firmware/faults.hpp"
 
 namespace bench {
@@ -214,8 +215,10 @@ nlohmann::json summary_json(const RunResult& r, const plant_sim::Scenario& s, Co
     j["gullet_fill_limit"] = r.limits.blade->fill;
     j["gullet_over_m"] = m.gullet_over_m;
   }
+  j["knots"] = knots_json(m.knot_totals);
   if (r.floor_computed) {
     add_floors(r, j);
+    j["floor_knots"] = knots_json(r.floor.knot_totals);
   }
   j["identified"] = identified_json(r);
   j["faults"] = r.faults;

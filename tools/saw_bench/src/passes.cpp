@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "bench/knot_report.hpp"
 #include "bench/outputs.hpp"
 #include "plant_sim/log_profile.hpp"
 #include "plant_sim/stem.hpp"
@@ -166,6 +167,10 @@ nlohmann::json breakdown_json(const std::vector<RunResult>& passes, const plant_
     nlohmann::json p = summary_json(passes[k], s, c, target);
     p["pass"] = k + 1;
     p["offset_cm"] = offsets_cm[std::min(k, offsets_cm.size() - 1)];
+    if (k > 0) {
+      p["remembered_knots"] =
+          knots_json(remembered_knots(passes[k].metrics, passes[k - 1].metrics));
+    }
     j["passes"].push_back(p);
   }
   const Breakdown b = breakdown(passes, s);
@@ -185,6 +190,9 @@ nlohmann::json breakdown_json(const std::vector<RunResult>& passes, const plant_
     j["log"]["gullet_fill_peak"] = b.gullet_fill_peak;
     j["log"]["gullet_fill_limit"] = s.saw.blade->fill;
     j["log"]["gullet_over_m"] = b.gullet_over_m;
+  }
+  if (passes.size() > 1) {
+    j["log"]["from_pass_2"] = later_passes_json(later_passes(passes));
   }
   const std::string why = breakdown_verdict(passes, s);
   j["passed"] = why.empty();

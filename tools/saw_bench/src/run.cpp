@@ -261,6 +261,7 @@ bool set_up(rig::VirtualSaw& saw, const plant_sim::Scenario& scenario, Controlle
   }
   r.limits = values->limits;
   r.limits.blade = scenario.saw.blade;
+  r.limits.load_lag_s = scenario.saw.load_time_constant_s;
   r.operator_acceleration_m_s2 = values->acceleration_m_s2;
   const auto measure = firmware_measure(saw);
   if (!measure) {

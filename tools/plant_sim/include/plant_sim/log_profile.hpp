@@ -33,6 +33,10 @@ class LogProfile {
   // Zero outside [0, L]: the blade is not in the wood.
   double kj_a_per_rpm(double x_m) const;
   bool in_wood(double x_m) const { return x_m >= 0.0 && x_m <= log_.length_m; }
+  // How much harder than its clear wood the cut is at x for its knots (axial knots and
+  // branches crossing the plane): K_j with them over K_j without, less 1; 0 in clear wood
+  // and outside the log.
+  double knot_excess(double x_m) const;
 
   // Every x in [0, L] where K_j is not smooth, sorted, 0 and L included: the knot edges
   // and the hardness profile's points (and a whole log's branch sections' ends). Between

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "bench/knot_metrics.hpp"
 #include "plant_sim/log_profile.hpp"
 
 namespace bench {
@@ -35,6 +36,10 @@ struct RunLimits {
   // none: the gullets never fill.
   std::optional<plant_sim::BladeSpec> blade = std::nullopt;
 
+  // The saw's true load lag, T_j, for the knots' tails (knot_metrics.hpp); the bench's to
+  // judge with, never the firmware's to know.
+  double load_lag_s = 0.0;
+
   double oracle_limit_a() const { return cut_limit_a > 0.0 ? cut_limit_a : current_limit_a; }
 };
 
@@ -53,6 +58,9 @@ struct Metrics {
   // the blade cut with its gullets fuller than the blade's `fill`.
   double gullet_fill_peak = 0.0;
   double gullet_over_m = 0.0;
+  // Each knot of the cut, judged, and the knots the blade reached taken together.
+  std::vector<KnotEvent> knots;
+  KnotTotals knot_totals;
 };
 
 // The oracle's feed at x: the entry speed on [0, entry_length), elsewhere the feed that
