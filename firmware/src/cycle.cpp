@@ -12,6 +12,27 @@ constexpr float kFaceSearchM = 0.6F;
 constexpr float kEntryGiveUpM = 1.0F;
 // Where the tail stop plans to bring the carriage to rest, past the exit.
 constexpr float kExitOvertravelM = 0.02F;
+// A planned arrival is down to its final speed this far before the point: the carriage
+// trails a decelerating reference by a T_N and needs about 4 T_N more to settle.
+constexpr float kSettleM = 0.10F;
+// A plane that enters the log partway along is at the entry feed this much before the
+// scanned wood (and kSettleM more): the scan takes the log as a cone on its largest
+// diameters, so the wood starts no earlier than it says but for a swell between the
+// ends, and a load seen in the air takes the entry feed at once.
+constexpr float kAirMarginM = 0.05F;
+
+// The fastest forward speed at `position_m` that is down to `final_rpm` kSettleM before
+// `point_m`, with the speed loop's lag planned in (the reference prefilter, then the
+// loop), at no more than the approach feed.
+float arrival_rpm(float point_m, float position_m, float final_rpm, float speed_rpm,
+                  const Config& c) {
+  const float k1 = c.feed_per_rpm_m_s;
+  const float lag_m =
+      control::abs(speed_rpm) * k1 * (c.speed_reference_filter_s + c.speed_loop_time_constant_s);
+  const float to_point = point_m - kSettleM - position_m - lag_m;
+  const float profile = approach_speed_rpm(to_point, final_rpm, c.acceleration_m_s2 / k1, k1);
+  return control::min(rpm_from_m_min(c.approach_feed_m_min, k1), profile);
+}
 
 }  // namespace
 
@@ -164,20 +185,10 @@ void CarriageCycle::resolve_takeover(const CycleInputs& in, bool still, float st
 }
 
 void CarriageCycle::step_approach(const CycleInputs& in, const Config& c, CycleOutputs& out) {
-  const float k1 = c.feed_per_rpm_m_s;
-  const float entry = entry_rpm(c);
   out.direction = Direction::forward;
-  // Plan to be down to entry feed 10 cm before the cam, with the speed loop's lag
-  // planned in as on the return: the carriage trails a decelerating reference by
-  // a T_N and needs about 4 T_N more to settle, so it arrives at the cam at the
-  // entry feed, not above it.
-  constexpr float kSettleM = 0.10F;
-  // The lag of a planned move: the reference prefilter, then the speed loop.
-  const float lag_m =
-      control::abs(in.speed_rpm) * k1 * (c.speed_reference_filter_s + c.speed_loop_time_constant_s);
-  const float to_cam = c.loading_to_entry_m - c.cam_half_width_m - kSettleM - in.position_m - lag_m;
-  const float profile = approach_speed_rpm(to_cam, entry, c.acceleration_m_s2 / k1, k1);
-  out.target_rpm = control::min(rpm_from_m_min(c.approach_feed_m_min, k1), profile);
+  // Down to the entry feed before the cam, so that it arrives at the entry feed, not above.
+  out.target_rpm = arrival_rpm(c.loading_to_entry_m - c.cam_half_width_m, in.position_m,
+                               entry_rpm(c), in.speed_rpm, c);
   if (in.at_entry) {
     face_seen_ = false;
     tail_seen_ = false;
@@ -198,10 +209,18 @@ void CarriageCycle::step_entry(const CycleInputs& in, const Config& c, CycleOutp
   entry_travel_m_ = in.position_m - entry_start_m_;
   out.face_missing = !face_seen_ && entry_travel_m_ > kFaceSearchM;
   if (face_seen_) {
+    // The entry starts where the plane enters the wood: at the face, or partway along.
+    const float wood_m = in.wood_from_m;
     out.cut_position_m = in.position_m - face_position_m_ - c.face_beam_to_blade_m;
-    out.cutting = out.cut_position_m >= 0.0F;
-    out.entry_stalled = out.cut_position_m > c.entry_length_m + kEntryGiveUpM;
-    if (out.cut_position_m >= c.entry_length_m && in.estimator_ready) {
+    out.cutting = out.cut_position_m >= wood_m;
+    out.entry_stalled = out.cut_position_m > wood_m + c.entry_length_m + kEntryGiveUpM;
+    // In the air before it, as on the approach, unless the saw is loaded already.
+    out.in_air = wood_m > 0.0F && !out.cutting && !in.cutting_current;
+    if (out.in_air) {
+      out.target_rpm =
+          arrival_rpm(wood_m - kAirMarginM, out.cut_position_m, entry_rpm(c), in.speed_rpm, c);
+    }
+    if (out.cut_position_m >= wood_m + c.entry_length_m && in.estimator_ready) {
       enter(CycleState::cut);
     }
   }

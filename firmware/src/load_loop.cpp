@@ -182,14 +182,31 @@ control::OutputLimits<float> FeedControl::cut_limits(const Config& c) const {
 // on a settled load the model's pole drops out of the batch (y - a y = (1 - a) K n for
 // y = K n, whatever a), so a lag the model does not have, the transducer's, biases it
 // no more. The entry's 0.15 m at 8 m/min leave the eight rows room after it.
+//
+// In the entry the saw must show the wood as well (kWoodShare of the setpoint, 0.9 A at
+// 17.9 A, where the entry feed in the smallest log loads it by a few amperes and the air
+// by the current's noise): a plane that enters an unscanned log partway along is in air
+// where the face says wood, and a batch on the air, or on the load's first rise out of
+// it, would take K_j as nil or too low.
 [[gnu::always_inline]] inline bool FeedControl::excited_in_wood(const TickWindow& w,
                                                                 const LoadSample& s) {
   constexpr float kSettleLags = 3.0F;
+  constexpr float kWoodShare = 0.05F;
   if (s.state != CycleState::entry || !w.cutting) {
     return w.cutting;
   }
   ++entry_windows_in_wood_;
-  return static_cast<float>(entry_windows_in_wood_) * kDt > kSettleLags * s.load_lag_s;
+  const bool settled =
+      static_cast<float>(entry_windows_in_wood_) * kDt > kSettleLags * s.load_lag_s;
+  // Settled by the count, yet nothing to cut before the estimate is in: air, so the count
+  // starts again, and the wood, when it comes, settles before its rows count. Once in,
+  // a reading that falls is the supervisor's (a rejected window), not air.
+  const bool identified = estimator_.health().phase == identification::EstimatorPhase::tracking;
+  if (settled && !identified && !(s.load_current_a > kWoodShare * s.setpoint_a)) {
+    entry_windows_in_wood_ = 0;
+    return false;
+  }
+  return settled;
 }
 
 void FeedControl::step(const TickWindow& w, const LoadSample& s, const Config& c,

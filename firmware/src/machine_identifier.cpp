@@ -55,11 +55,14 @@ void MachineIdentifier::start(const Config& c) {
 
 void MachineIdentifier::observe(const TickWindow& w, float load_a, float speed_rpm,
                                 const Config& c) {
-  if (w.state == CycleState::entry && w.cutting) {
+  // An opening cut's entry meets a chord that grows from nothing: its load's rise is the
+  // taper's, not the lag's, and would read as a lag several times the true one.
+  const bool opening_cut = w.pass.wood_from_m > 0.0F;
+  if (w.state == CycleState::entry && w.cutting && !opening_cut) {
     observe_entry(load_a, speed_rpm);
   } else if (previous_state_ == CycleState::entry) {
     // Only an entry that went on into the cut is whole; a hold or a fault ends it short.
-    if (w.state == CycleState::cut) {
+    if (w.state == CycleState::cut && !opening_cut) {
       finish_entry();
     }
     entry_fit_.reset();

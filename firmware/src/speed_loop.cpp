@@ -136,7 +136,8 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
                        .drive_feedback_ok = !faults.is_latched(Fault::tachometer) &&
                                             !faults.is_latched(Fault::emergency_stop) &&
                                             !faults.is_latched(Fault::drive_not_ready),
-                       .position_trusted = odometry_.trusted()};
+                       .position_trusted = odometry_.trusted(),
+                       .wood_from_m = pass_.wood_from_m};
   const CycleState before = cycle_.state();
   const CycleOutputs out = cycle_.step(ci, config_, kDt);
   if (out.face_missing) {

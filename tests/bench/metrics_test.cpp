@@ -153,4 +153,24 @@ TEST(Metrics, NoSampleInTheLogGivesNothing) {
   EXPECT_EQ(m.current_peak_a, 0.0);
 }
 
+// An opening cut: the air before the wood at the feed limit, the entry where the plane
+// meets the wood, then the feed that holds the limit on the chord.
+TEST(Oracle, AnOpeningCutCrossesTheAirAtTheFeedLimitAndEntersAtTheWood) {
+  plant_sim::LogSpec spec = uniform_log(3.0, 30.0);
+  spec.exit_diameter_cm = 42.0;
+  spec.setworks = plant_sim::Setworks{18.0, {}, 0.4};
+  const plant_sim::LogProfile log(spec, kKappa);
+  ASSERT_NEAR(log.wood_from_m(), 1.5, 1e-9);
+  EXPECT_NEAR(bench::oracle_speed_m_s(log, kLimits, 1.0), 80.0 / 60.0, 1e-12);
+  EXPECT_NEAR(bench::oracle_speed_m_s(log, kLimits, 1.55), 8.0 / 60.0, 1e-12);
+  EXPECT_NEAR(bench::oracle_speed_m_s(log, kLimits, 1.7),
+              std::min(80.0 / 60.0, kFeedPerRpmMS * 17.9 / log.kj_a_per_rpm(1.7)), 1e-12);
+  // Its time: the air at the feed limit, the entry's 0.15 m at the entry speed, the rest
+  // at least as long as at the feed limit.
+  const double at_least = 1.5 / (80.0 / 60.0) + 0.15 / (8.0 / 60.0) + 1.35 / (80.0 / 60.0);
+  EXPECT_GT(bench::oracle_cut_time_s(log, kLimits), at_least);
+  EXPECT_LT(bench::oracle_cut_time_s(log, kLimits),
+            at_least + 1.35 / (kFeedPerRpmMS * 17.9 / log.kj_a_per_rpm(3.0)));
+}
+
 }  // namespace

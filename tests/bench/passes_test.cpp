@@ -75,4 +75,36 @@ TEST(WholeLog, ABreakdownCutShortFails) {
   EXPECT_EQ(bench::breakdown_verdict(passes, s).rfind("pass 2: ", 0), 0U);
 }
 
+// A tapered log's opening cuts (opening-cuts.json): the first and last planes lie
+// outside the entry end's bark. The firmware, given the scan, crosses the air faster than
+// the entry feed, meets the wood at the entry feed, and every pass comes back without a
+// fault; the passes through the face are not slowed by them.
+TEST(WholeLog, AnOpeningCutCrossesTheAirAndEntersAtTheWood) {
+  const plant_sim::Scenario s = scenario("opening-cuts");
+  const auto passes = bench::run_passes(s, bench::Controller::self_tuning, true);
+  ASSERT_EQ(passes.size(), 7U);
+  EXPECT_EQ(bench::breakdown_verdict(passes, s), "");
+  for (const std::size_t k : {std::size_t{0}, std::size_t{6}}) {
+    const plant_sim::LogProfile cut(s.log, s.saw.load_coefficient_a_per_rpm_cm, k);
+    const double wood_m = cut.wood_from_m();
+    ASSERT_GT(wood_m, 0.5) << "pass " << k + 1;
+    double air_top = 0.0;
+    double at_wood = -1.0;
+    for (const auto& row : passes[k].trace) {
+      if (row.true_x_m > 0.2 && row.true_x_m < wood_m - 0.4) {
+        air_top = std::max(air_top, row.true_feed_m_min);
+      }
+      if (at_wood < 0.0 && row.true_x_m >= wood_m) {
+        at_wood = row.true_feed_m_min;
+      }
+    }
+    EXPECT_GT(air_top, 4.0 * passes[k].limits.entry_speed_m_min) << "pass " << k + 1;
+    EXPECT_LE(at_wood, passes[k].limits.entry_speed_m_min * 1.02) << "pass " << k + 1;
+    EXPECT_TRUE(passes[k].faults.empty()) << "pass " << k + 1;
+  }
+  for (std::size_t k = 1; k + 1 < passes.size(); ++k) {
+    EXPECT_GT(passes[k].metrics.throughput_ratio, 0.97) << "pass " << k + 1;
+  }
+}
+
 }  // namespace

@@ -70,12 +70,28 @@ TEST(CutHeight, AnUnscannedLogHasNoHeight) {
   EXPECT_EQ(control::tallest_cut_cm(ScannedLog<double>{0.0, 0.0, 0.0}, 5.0, 0.0, 1.0), 0.0);
 }
 
-TEST(CutHeight, APlaneMustCutWoodOverTheWholeLog) {
+TEST(CutHeight, APlaneMustReachTheExitEndInWood) {
   const ScannedLog<double> log{4.0, 40.0, 46.0};
   EXPECT_TRUE(control::plane_in_log(log, 0.0));
   EXPECT_TRUE(control::plane_in_log(log, -19.9));
-  EXPECT_FALSE(control::plane_in_log(log, 20.0));  // air at the entry end
-  EXPECT_FALSE(control::plane_in_log(log, -22.0));
+  EXPECT_TRUE(control::plane_in_log(log, 20.0));  // air at the entry end, wood at the exit
+  EXPECT_TRUE(control::plane_in_log(log, -22.9));
+  EXPECT_FALSE(control::plane_in_log(log, 23.0));  // misses the log
+  const ScannedLog<double> reversed{4.0, 46.0, 40.0};
+  EXPECT_FALSE(control::plane_in_log(reversed, 21.0));  // leaves the wood before the exit
+  EXPECT_FALSE(control::plane_in_log(log, std::numeric_limits<double>::quiet_NaN()));
+}
+
+TEST(CutHeight, APlaneOutsideTheEntryEndEntersTheWoodWhereTheConeReachesIt) {
+  const ScannedLog<double> log{4.0, 40.0, 46.0};
+  EXPECT_EQ(control::wood_from_m(log, 19.9), 0.0);
+  EXPECT_NEAR(control::wood_from_m(log, 21.0), 4.0 * 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(control::wood_from_m(log, -22.0), 4.0 * 2.0 / 3.0, 1e-12);
+  // The chord there is nil, and just past it the plane is in wood.
+  EXPECT_NEAR(control::chord_cm(control::scanned_diameter_cm(log, 4.0 / 3.0), 21.0), 0.0, 1e-5);
+  EXPECT_GT(control::chord_cm(control::scanned_diameter_cm(log, 1.4), 21.0), 0.0);
+  EXPECT_EQ(control::wood_from_m(log, 23.0), 0.0);
+  EXPECT_EQ(control::wood_from_m(ScannedLog<double>{0.0, 0.0, 0.0}, 5.0), 0.0);
 }
 
 }  // namespace

@@ -360,4 +360,70 @@ TEST(CycleTable, TheCurrentAloneEndingACutDisagreesWithTheTailSensor) {
   EXPECT_TRUE(c.tail_disagreement());
 }
 
+// A plane that enters the log partway along (a tapered log's opening cut): through the
+// air the carriage runs as on the approach, down to the entry feed before the scanned
+// wood; the entry's length and its give-up distance count from the wood.
+TEST(CycleTable, APlaneThatEntersTheLogPartwayCrossesTheAirFasterAndEntersAtTheWood) {
+  CarriageCycle c = reach(S::entry);
+  constexpr float kWoodM = 1.0F;
+  constexpr float kFaceM = kEntryCamM;
+  step(c, with(at(kFaceM, 80.0F), [](auto& i) { i.log_face = true; }));
+  const auto blade_at = [&](float cut_m, float speed_rpm) {
+    CycleInputs in = at(kFaceM + 0.02F + cut_m, speed_rpm);
+    in.log_face = true;
+    in.wood_from_m = kWoodM;
+    in.cut_feed_rpm = kCutSpeedRpm;
+    return in;
+  };
+  const float entry_rpm = firmware::entry_rpm(kConfig);
+  CycleOutputs out = step(c, blade_at(0.1F, 300.0F));
+  EXPECT_FALSE(out.cutting);
+  EXPECT_TRUE(out.in_air);                      // the drive's entry cap is off
+  EXPECT_GT(out.target_rpm, 2.0F * entry_rpm);  // well over the entry feed in the air
+  // Close to the wood, at the entry feed already.
+  out = step(c, blade_at(kWoodM - 0.12F, entry_rpm));
+  EXPECT_FALSE(out.cutting);
+  EXPECT_FLOAT_EQ(out.target_rpm, entry_rpm);
+  // A load in the air (the log wider than scanned) takes the entry feed at once.
+  out = step(c, with(blade_at(0.3F, 300.0F), [](auto& i) { i.cutting_current = true; }));
+  EXPECT_FLOAT_EQ(out.target_rpm, entry_rpm);
+  EXPECT_FALSE(out.in_air);
+  // The estimate is ready, but the entry's length is from the wood.
+  out = step(c, with(blade_at(0.5F, entry_rpm), [](auto& i) { i.estimator_ready = true; }));
+  EXPECT_EQ(c.state(), S::entry);
+  EXPECT_FALSE(out.entry_stalled);
+  out = step(c, blade_at(kWoodM + 0.05F, entry_rpm));
+  EXPECT_TRUE(out.cutting);
+  EXPECT_FALSE(out.in_air);
+  EXPECT_FLOAT_EQ(out.target_rpm, entry_rpm);
+  EXPECT_EQ(c.state(), S::entry);
+  out =
+      step(c, with(blade_at(kWoodM + 0.16F, entry_rpm), [](auto& i) { i.estimator_ready = true; }));
+  EXPECT_EQ(c.state(), S::cut);
+}
+
+// A plane that cuts the entry face: never in the air, the entry feed from the face on.
+TEST(CycleTable, APlaneThroughTheFaceIsNeverInTheAir) {
+  CarriageCycle c = reach(S::entry);
+  step(c, with(at(kEntryCamM, 80.0F), [](auto& i) { i.log_face = true; }));
+  CycleInputs in = at(kEntryCamM + 0.01F, 136.0F);  // the blade 1 cm before the face
+  in.log_face = true;
+  in.cut_feed_rpm = kCutSpeedRpm;
+  const CycleOutputs out = step(c, in);
+  EXPECT_FALSE(out.in_air);
+  EXPECT_FALSE(out.cutting);
+  EXPECT_FLOAT_EQ(out.target_rpm, firmware::entry_rpm(kConfig));
+}
+
+TEST(CycleTable, AnEntryPartwayAlongStallsOnlyPastItsWood) {
+  CarriageCycle c = reach(S::entry);
+  step(c, with(at(kEntryCamM, 80.0F), [](auto& i) { i.log_face = true; }));
+  CycleInputs in = at(kEntryCamM + 0.02F + 2.0F, 136.0F);
+  in.log_face = true;
+  in.wood_from_m = 1.0F;
+  EXPECT_FALSE(step(c, in).entry_stalled);  // 1.0 m of wood, the give-up is 1.15 m in
+  in.position_m += 0.2F;
+  EXPECT_TRUE(step(c, in).entry_stalled);
+}
+
 }  // namespace

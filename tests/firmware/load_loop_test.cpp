@@ -264,4 +264,30 @@ TEST(BoardTracker, AnInterruptedCutSendsNothing) {
       << "the windows of the stopped cut are forgotten";
 }
 
+// An unscanned log's opening cut: the face is past, so the window says the blade is in
+// the wood, but the saw shows none. The entry's batch waits for the load and settles on
+// it, rather than taking K_j from the air or from the load's first rise.
+TEST(FeedControl, TheEntrysBatchWaitsForTheWoodsLoad) {
+  FeedControl f;
+  auto t = tuner();
+  const float entry = firmware::entry_rpm(kConfig);
+  const auto tracking = [&] {
+    return f.estimator().health().phase == identification::EstimatorPhase::tracking;
+  };
+  for (int i = 0; i < 40; ++i) {
+    f.step(window(CycleState::entry, entry),
+           {CycleState::entry, i == 0 ? CycleState::approach : CycleState::entry, 0.1F, entry,
+            kSetpoint, kLagS, false, entry},
+           kConfig, t);
+  }
+  EXPECT_FALSE(tracking()) << "1.6 s of air is no batch";
+  for (int i = 0; i < 40; ++i) {
+    f.step(window(CycleState::entry, entry),
+           {CycleState::entry, CycleState::entry, 4.0F, entry, kSetpoint, kLagS, false, entry},
+           kConfig, t);
+  }
+  ASSERT_TRUE(tracking());
+  EXPECT_NEAR(f.estimator().kj_a_per_rpm(), 4.0F / entry, 0.02F * 4.0F / entry);
+}
+
 }  // namespace

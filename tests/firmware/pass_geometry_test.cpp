@@ -51,15 +51,34 @@ TEST(PassGeometry, EachPassHasItsOwnPlaneOrNone) {
   EXPECT_FLOAT_EQ(g.log.length_m, 4.0F);
 }
 
-TEST(PassGeometry, APlaneMustCutTheScannedLogAllAlong) {
+TEST(PassGeometry, APlaneMustReachTheScannedLogsExitEnd) {
   PassGeometry g{};
   EXPECT_TRUE(firmware::admits(g, CycleCommand::start, plane(60.0F)));  // nothing scanned
   firmware::adopt(g, CycleCommand::log_loaded, kLog);
   EXPECT_TRUE(firmware::admits(g, CycleCommand::start, plane(19.9F)));
-  EXPECT_FALSE(firmware::admits(g, CycleCommand::start, plane(20.0F)));  // air at 40 cm
-  EXPECT_FALSE(firmware::admits(g, CycleCommand::next_board, plane(-21.0F)));
+  EXPECT_TRUE(firmware::admits(g, CycleCommand::start, plane(21.0F)));   // an opening cut
+  EXPECT_FALSE(firmware::admits(g, CycleCommand::start, plane(23.0F)));  // air at 46 cm
+  EXPECT_FALSE(firmware::admits(g, CycleCommand::next_board, plane(-23.5F)));
   EXPECT_TRUE(firmware::admits(g, CycleCommand::next_board, kNone));
   EXPECT_TRUE(firmware::admits(g, CycleCommand::log_loaded, kLog));
+}
+
+// Each pass knows where its plane meets the wood: at the face, or partway along for an
+// opening cut; a new log, or a pass without a plane, at the face.
+TEST(PassGeometry, EachPassKnowsWhereItsPlaneMeetsTheWood) {
+  PassGeometry g{};
+  firmware::adopt(g, CycleCommand::log_loaded, kLog);
+  firmware::adopt(g, CycleCommand::start, plane(21.0F));
+  EXPECT_NEAR(g.wood_from_m, 4.0F / 3.0F, 1e-5F);
+  firmware::adopt(g, CycleCommand::next_board, plane(15.0F));
+  EXPECT_EQ(g.wood_from_m, 0.0F);
+  firmware::adopt(g, CycleCommand::next_board, plane(-22.0F));
+  EXPECT_NEAR(g.wood_from_m, 8.0F / 3.0F, 1e-5F);
+  firmware::adopt(g, CycleCommand::next_board, kNone);
+  EXPECT_EQ(g.wood_from_m, 0.0F);
+  firmware::adopt(g, CycleCommand::start, plane(21.0F));
+  firmware::adopt(g, CycleCommand::log_loaded, kLog);
+  EXPECT_EQ(g.wood_from_m, 0.0F);
 }
 
 }  // namespace

@@ -178,7 +178,7 @@ TEST_F(Protocol, ShortcutsForOverrideMonitorTelemetryAndRemote) {
 }
 
 // LOADED's scanned log and START's plane give the pass its height, and the gullet limit
-// follows (control/gullet_limit.hpp); a plane that misses the log is refused.
+// follows (control/gullet_limit.hpp); a plane that misses the log's exit end is refused.
 TEST_F(Protocol, TheScannedLogAndThePlaneSetTheGulletLimit) {
   ASSERT_EQ(sim_.command("COMPUTER"), "OK");
   sim_.run_for_ms(50);
@@ -190,7 +190,7 @@ TEST_F(Protocol, TheScannedLogAndThePlaneSetTheGulletLimit) {
   };
   EXPECT_EQ(gullet(), "none");
   EXPECT_EQ(sim_.command("LOADED 4 40 46"), "OK");
-  EXPECT_EQ(sim_.command("START 20"), "ERR 3 plane outside the scanned log");  // air at 40 cm
+  EXPECT_EQ(sim_.command("START 23"), "ERR 3 plane outside the scanned log");  // air at 46 cm
   sim_.run_for_ms(100);
   EXPECT_EQ(sim_.state(), CycleState::idle);
   EXPECT_EQ(gullet(), "none");

@@ -171,7 +171,7 @@ const Mutation kMutations[] = {
      [](J& j) {
        j["log"]["setworks"] = {{"first_offset_cm", 30.0}, {"boards_cm", {5.0}}, {"kerf_cm", 0.4}};
      }},
-    // The paper's log is 22 cm at its thin end: a third 10 cm board would put the plane
+    // The paper's log is 35 cm at its exit end: a third 10 cm board would put the plane
     // 21.2 cm behind the pith, past the bark there.
     {"log.setworks.boards_cm[2]",
      [](J& j) {
@@ -180,7 +180,9 @@ const Mutation kMutations[] = {
      }},
     {"log.setworks.first_offset_cm",
      [](J& j) {
-       j["log"]["setworks"] = {{"first_offset_cm", 11.5}, {"boards_cm", {5.0}}, {"kerf_cm", 0.4}};
+       // Outside the exit end's bark (17.5 cm); 11.5 cm, outside only the entry end's, is
+       // an opening cut that enters the wood partway along.
+       j["log"]["setworks"] = {{"first_offset_cm", 17.6}, {"boards_cm", {5.0}}, {"kerf_cm", 0.4}};
      }},
     {"saw.blade", [](J& j) { j["saw"]["blade"] = 44.5; }},
     {"saw.blade.fill",

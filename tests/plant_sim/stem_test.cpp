@@ -142,4 +142,20 @@ TEST(Stem, ThePassesLeaveLessOnTheCarriage) {
   }
 }
 
+// A plane outside the entry end's bark, inside the exit end's: the blade is in air up to
+// where the cone's radius reaches the plane, and in wood from there.
+TEST(Stem, AnOpeningCutEntersTheWoodWhereTheTaperReachesItsPlane) {
+  LogSpec log = round_log(30.0);
+  log.exit_diameter_cm = 42.0;  // the radius 15 to 21 cm over 3 m
+  log.setworks = plant_sim::Setworks{18.0, {}, 0.4};
+  const LogProfile cut(log, kKappa);
+  EXPECT_NEAR(cut.wood_from_m(), 1.5, 1e-9);  // radius 18 cm halfway
+  EXPECT_EQ(cut.kj_a_per_rpm(1.4), 0.0);
+  EXPECT_EQ(cut.cut_height_cm(1.4), 0.0);
+  EXPECT_GT(cut.kj_a_per_rpm(1.6), 0.0);
+  log.setworks = plant_sim::Setworks{14.0, {}, 0.4};
+  EXPECT_EQ(LogProfile(log, kKappa).wood_from_m(), 0.0);
+  EXPECT_EQ(LogProfile(round_log(30.0), kKappa).wood_from_m(), 0.0);
+}
+
 }  // namespace

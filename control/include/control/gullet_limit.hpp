@@ -72,12 +72,27 @@ constexpr Scalar tallest_cut_cm(const ScannedLog<Scalar>& log, Scalar offset_cm,
              chord_cm(scanned_diameter_cm(log, to_m), offset_cm));
 }
 
-// Whether the plane cuts wood over the whole log: a pass that starts or ends in air would
-// read the air as the end of its cut.
+// Whether the plane reaches the log's exit end in wood. It may enter the log partway
+// along, where the log is wider than at its entry end (a tapered log's opening cuts):
+// the blade then runs in air to where the wood starts (wood_from_m). One that leaves the
+// log before its exit end would read the air as the end of its board.
 template <Real Scalar>
 constexpr bool plane_in_log(const ScannedLog<Scalar>& log, Scalar offset_cm) {
-  const Scalar narrower = min(log.entry_diameter_cm, log.exit_diameter_cm);
-  return abs(offset_cm) < narrower / Scalar{2};
+  return is_finite(offset_cm) && abs(offset_cm) < log.exit_diameter_cm / Scalar{2};
+}
+
+// How far along the log the plane enters the wood: 0 where it cuts the entry end, else
+// where the cone's radius reaches the plane. Zero for an unscanned log or a plane that
+// misses the exit end (plane_in_log says which), which the cycle then takes as wood from
+// the face on.
+template <Real Scalar>
+constexpr Scalar wood_from_m(const ScannedLog<Scalar>& log, Scalar offset_cm) {
+  const Scalar entry_r = log.entry_diameter_cm / Scalar{2};
+  const Scalar exit_r = log.exit_diameter_cm / Scalar{2};
+  if (!(log.length_m > Scalar{0}) || !plane_in_log(log, offset_cm) || abs(offset_cm) < entry_r) {
+    return Scalar{0};
+  }
+  return log.length_m * (abs(offset_cm) - entry_r) / (exit_r - entry_r);
 }
 
 }  // namespace control

@@ -55,7 +55,7 @@ enum class CommandResult : std::uint8_t {
   wrong_state,
   faults_latched,
   log_not_loaded,
-  plane_outside_log,  // the setworks plane misses the scanned log somewhere along it
+  plane_outside_log,  // the setworks plane does not reach the scanned log's exit end
 };
 
 // What the cycle needs from the rest of the 5 ms tick and from the 40 ms loop.
@@ -76,6 +76,7 @@ struct CycleInputs {
   Reaction reaction = Reaction::warn;  // the worst latched fault
   bool drive_feedback_ok = true;       // tachometer and drive trustworthy (else drive off)
   bool position_trusted = true;        // the odometry has met a cam since its last fault
+  float wood_from_m = 0.0F;            // where this pass's plane enters the wood, past the face
 };
 
 struct CycleOutputs {
@@ -90,6 +91,7 @@ struct CycleOutputs {
   float cut_position_m = -1.0F;  // how far the blade is into the log, estimated
   bool face_missing = false;     // the entry has gone too far without the log face
   bool entry_stalled = false;    // the entry has gone too far without a K_j estimate
+  bool in_air = false;           // the entry's blade before an opening cut's scanned wood
 };
 
 class CarriageCycle {

@@ -24,9 +24,11 @@ struct PassGeometry {
   control::ScannedLog<float> log;  // length 0: not scanned
   float offset_cm;                 // the cutting plane's distance from the log's axis
   bool offset_known;
+  float wood_from_m;  // where the plane enters the wood past the face: 0 at the face
 };
 
-// Whether the numbers can be taken: a plane must cut the scanned log along all of it.
+// Whether the numbers can be taken: a plane must reach the scanned log's exit end in
+// wood; it may enter the log partway along.
 constexpr bool admits(const PassGeometry& g, CycleCommand c, const CycleArguments& a) {
   const bool plane = (c == CycleCommand::start || c == CycleCommand::next_board) && a.count == 1;
   return !plane || !(g.log.length_m > 0.0F) || control::plane_in_log(g.log, a.value[0]);
@@ -43,6 +45,7 @@ constexpr void adopt(PassGeometry& g, CycleCommand c, const CycleArguments& a) {
   } else if (c == CycleCommand::start || c == CycleCommand::next_board) {
     g.offset_known = a.count == 1;
     g.offset_cm = g.offset_known ? a.value[0] : 0.0F;
+    g.wood_from_m = g.offset_known ? control::wood_from_m(g.log, g.offset_cm) : 0.0F;
   }
 }
 

@@ -12,6 +12,22 @@ namespace {
 
 constexpr double kTableStepM = 1e-3;
 
+// Where the plane y = s first has a chord: bisection between the entry face and the exit,
+// where the scenario's setworks puts every plane inside the stem.
+double plane_enters_at_m(const LogSpec& log, double offset_cm) {
+  const auto cuts = [&](double x) { return half_chord_cm(section_at(log, x), offset_cm) > 0.0; };
+  if (cuts(0.0)) {
+    return 0.0;
+  }
+  double air = 0.0;
+  double wood = log.length_m;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (air + wood);
+    (cuts(mid) ? wood : air) = mid;
+  }
+  return wood;
+}
+
 }  // namespace
 
 LogProfile::LogProfile(const LogSpec& log, double load_coefficient_a_per_rpm_cm, std::size_t pass)
@@ -38,6 +54,7 @@ void LogProfile::tabulate() {
     crossing_edges_m_.push_back(k.at_m - k.half_length_m);
     crossing_edges_m_.push_back(k.at_m + k.half_length_m);
   }
+  wood_from_m_ = plane_enters_at_m(log_, offset_cm_);
   kj_.resize(steps + 1);
   wood_kj_.resize(steps + 1);
   for (std::size_t i = 0; i <= steps; ++i) {

@@ -88,9 +88,10 @@ std::vector<Whorl> whorls(const json& log, double length_m) {
   return out;
 }
 
-// Every pass's plane must cut the stem over the log's whole length: a pass that starts or
-// ends in air (a short slab) is not modelled, and a setworks that runs past the log would
-// cut nothing.
+// Every pass's plane must reach the log's exit end in wood. It may enter the stem partway
+// along, where the log is wider than at its entry end (a tapered log's opening cuts); a
+// pass that leaves the stem before the exit end (a short slab at the far end) is not
+// modelled, and a setworks that runs past the log would cut nothing.
 Setworks setworks(const json& log, const LogSpec& spec) {
   const json& j = log.at("setworks");
   if (!j.is_object()) {
@@ -98,15 +99,15 @@ Setworks setworks(const json& log, const LogSpec& spec) {
   }
   reject_unknown_keys(j, "log.setworks", {"first_offset_cm", "boards_cm", "kerf_cm"});
   Setworks s{};
-  const double narrowest_cm = 0.5 * std::min(spec.entry_diameter_cm, spec.exit_diameter_cm);
+  const double exit_cm = 0.5 * spec.exit_diameter_cm;
   const auto within = [&](double offset_cm, const std::string& key) {
-    if (!(std::abs(offset_cm) < narrowest_cm)) {
+    if (!(std::abs(offset_cm) < exit_cm)) {
       fail(key, "puts its pass's plane " + format_number(offset_cm) +
-                    " cm from the pith, outside the log's narrower end (half-width " +
-                    format_number(narrowest_cm) + " cm)");
+                    " cm from the pith, outside the log's exit end (half-width " +
+                    format_number(exit_cm) + " cm)");
     }
   };
-  s.first_offset_cm = number_at(j, "log.setworks", "first_offset_cm", -narrowest_cm, narrowest_cm);
+  s.first_offset_cm = number_at(j, "log.setworks", "first_offset_cm", -exit_cm, exit_cm);
   within(s.first_offset_cm, "log.setworks.first_offset_cm");
   s.kerf_cm = number_at(j, "log.setworks", "kerf_cm", 0.0, 2.0);
   const json& boards = member(j, "log.setworks", "boards_cm");

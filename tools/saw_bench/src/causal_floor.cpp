@@ -39,7 +39,8 @@ Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec&
   // Where the blade was one detection delay ago, a step at a time.
   const auto delay_steps = static_cast<std::size_t>(std::lround(detection_delay_s / kPlantStepS));
   double x = -kLeadInM;
-  double v = limits.entry_speed_m_min / 60.0;
+  const double entry_m_s = limits.entry_speed_m_min / 60.0;
+  double v = entry_m_s;
   // The torque, so the acceleration, follows its command through the current loop's lag:
   // v + lag dv/dt is the speed the carriage ends at if the command went to zero now.
   // Moving that at the drive's ability, straight for the target, is the fastest v can go.
@@ -52,7 +53,14 @@ Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec&
   const auto budget = static_cast<long>(4.0 * (oracle_cut_time_s(log, limits) + 10.0) /
                                         kPlantStepS);  // a run that stalls
   for (long k = 0; k < budget && x <= length + 0.01; ++k) {
-    const double target = oracle_speed_m_s(log, limits, seen.front());
+    // In the air before a plane's wood it comes down to the entry speed there in time,
+    // as a controller that knows where the scanned wood starts does.
+    const double to_wood_m = log.wood_from_m() - seen.front();
+    const double target =
+        to_wood_m > 0.0
+            ? std::min(oracle_speed_m_s(log, limits, seen.front()),
+                       std::sqrt(entry_m_s * entry_m_s + 2.0 * drive.braking_m_s2 * to_wood_m))
+            : oracle_speed_m_s(log, limits, seen.front());
     ends_at += std::clamp(target - ends_at, -drive.braking_m_s2 * kPlantStepS,
                           drive.acceleration_m_s2 * kPlantStepS);
     v += (ends_at - v) * follow;

@@ -51,9 +51,11 @@ double crossing_time_s(const std::vector<Sample>& trace, std::size_t i, double l
 
 // The peak, the overcurrent integral and the RMS errors over samples start..last.
 void add_tracking_metrics(const std::vector<Sample>& trace, std::size_t start, std::size_t last,
-                          const RunLimits& limits, double length_m, Metrics& m) {
-  // Over x in [entry + 0.2, length - 0.1], each sample weighted by the distance it moved.
-  const double from = limits.entry_length_m + 0.2;
+                          const RunLimits& limits, double wood_from_m, double length_m,
+                          Metrics& m) {
+  // Over x in [wood + entry + 0.2, length - 0.1], each sample weighted by the distance it
+  // moved: from the wood where the plane meets it.
+  const double from = wood_from_m + limits.entry_length_m + 0.2;
   const double to = length_m - 0.1;
   Rms current;
   Rms kj;
@@ -109,7 +111,11 @@ double overtravel_m(const std::vector<Sample>& trace, std::size_t end, double le
 
 double oracle_speed_m_s(const plant_sim::LogProfile& log, const RunLimits& l, double x) {
   double v = l.max_feed_m_min / 60.0;
-  if (x < l.entry_length_m) {
+  // An opening cut's air before its wood, at the feed limit; the lead-in before a face
+  // the plane cuts is the entry's.
+  const double wood = log.wood_from_m();
+  const bool air = wood > 0.0 && x < wood;
+  if (!air && x < wood + l.entry_length_m) {
     v = l.entry_speed_m_min / 60.0;
   } else if (const double kj = log.kj_a_per_rpm(x); kj > 0.0) {
     v = std::min(v, kFeedPerRpmMS * l.oracle_limit_a() / kj);
@@ -123,10 +129,12 @@ double oracle_cut_time_s(const plant_sim::LogProfile& log, const RunLimits& limi
   // inside a piece it is smooth but for the kink where the feed limit takes over, and
   // the midpoint rule at 1 mm or finer is exact to well under a millisecond there.
   std::vector<double> edges = log.breakpoints_m();
-  if (limits.entry_length_m > 0.0 && limits.entry_length_m < log.length_m()) {
-    edges.push_back(limits.entry_length_m);
-    std::sort(edges.begin(), edges.end());
+  for (const double at : {log.wood_from_m(), log.wood_from_m() + limits.entry_length_m}) {
+    if (at > 0.0 && at < log.length_m()) {
+      edges.push_back(at);
+    }
   }
+  std::sort(edges.begin(), edges.end());
   constexpr double kStepM = 1e-3;
   double t = 0.0;
   for (std::size_t k = 1; k < edges.size(); ++k) {
@@ -160,7 +168,7 @@ Metrics compute_metrics(const std::vector<Sample>& trace, const plant_sim::LogPr
     m.throughput_ratio = m.oracle_cut_time_s / m.cut_time_s;
     m.mean_feed_m_min = length / m.cut_time_s * 60.0;
   }
-  add_tracking_metrics(trace, cut.start, last, limits, length, m);
+  add_tracking_metrics(trace, cut.start, last, limits, log.wood_from_m(), length, m);
   if (limits.blade) {
     add_gullet_metrics(trace, cut.start, last, log, *limits.blade, m);
   }

@@ -33,6 +33,9 @@ class LogProfile {
   // Zero outside [0, L]: the blade is not in the wood.
   double kj_a_per_rpm(double x_m) const;
   bool in_wood(double x_m) const { return x_m >= 0.0 && x_m <= log_.length_m; }
+  // Where this pass's plane enters the wood: 0 where it cuts the entry face, further
+  // along where it lies outside the entry end (a tapered log's opening cuts).
+  double wood_from_m() const { return wood_from_m_; }
   // How much harder than its clear wood the cut is at x for its knots (axial knots and
   // branches crossing the plane): K_j with them over K_j without, less 1; 0 in clear wood
   // and outside the log.
@@ -63,6 +66,7 @@ class LogProfile {
   std::vector<double> kj_;           // with the branches' knots
   std::vector<double> wood_kj_;      // without them, nor the axial knots
   std::vector<double> crossing_edges_m_;
+  double wood_from_m_ = 0.0;
 };
 
 }  // namespace plant_sim

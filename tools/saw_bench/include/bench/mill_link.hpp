@@ -18,8 +18,13 @@ std::string link_number(double v);
 // does not know its gullets, nor scans its logs: nothing.
 std::vector<std::string> blade_settings(const plant_sim::SawSpec& saw);
 
+// Whether a pass's plane lies outside the entry end's bark and enters the wood partway
+// along: a mill that plans such opening cuts plans them from a scan.
+bool has_opening_cut(const plant_sim::LogSpec& log);
+
 // "LOADED length entry exit", the diameters the scanner's largest at each end (an oval
-// stem's height where it is taller than wide); plain "LOADED" on a saw without a blade.
+// stem's height where it is taller than wide); plain "LOADED" on a saw without a blade
+// sawing a log without an opening cut.
 std::string loaded_line(const plant_sim::Scenario& s);
 
 // "START offset" or "NEXT offset": the command and the plane's distance from the pith.
