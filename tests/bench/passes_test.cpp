@@ -48,6 +48,17 @@ TEST(WholeLog, EveryPassIsCutOnItsOwnPlane) {
   EXPECT_DOUBLE_EQ(b.throughput_ratio, oracle_s / cut_s);
   EXPECT_DOUBLE_EQ(b.current_peak_a, peak_a);
   EXPECT_GT(b.throughput_ratio, 0.9);
+  // The merged run's knots are every pass's.
+  std::size_t knots = 0;
+  double knot_overcurrent = 0.0;
+  for (const auto& r : passes) {
+    knots += r.metrics.knot_totals.count;
+    knot_overcurrent += r.metrics.knot_totals.overcurrent_a_s;
+  }
+  const bench::RunResult merged = bench::merged_run(passes, s);
+  EXPECT_EQ(merged.metrics.knot_totals.count, knots);
+  EXPECT_GT(knots, 0U);
+  EXPECT_NEAR(merged.metrics.knot_totals.overcurrent_a_s, knot_overcurrent, 1e-12);
 }
 
 // A single-pass scenario is a breakdown of one pass: the same run as run_scenario's.

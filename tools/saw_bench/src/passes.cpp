@@ -14,9 +14,9 @@ namespace bench {
 
 namespace {
 
-// The passes' metrics taken together: times, overcurrents and the distances over the
-// gullet limit summed, the highest peak, gullet fill and overtravel, the rest weighted by
-// cut time.
+// The passes' metrics taken together: times, overcurrents, the distances over the
+// gullet limit and the knots' totals summed, the highest peak, gullet fill and
+// overtravel, the rest weighted by cut time.
 Metrics merged_metrics(const std::vector<const Metrics*>& passes) {
   Metrics m;
   m.cut_complete = !passes.empty();
@@ -32,6 +32,7 @@ Metrics merged_metrics(const std::vector<const Metrics*>& passes) {
     m.overtravel_m = std::max(m.overtravel_m, p->overtravel_m);
     m.gullet_fill_peak = std::max(m.gullet_fill_peak, p->gullet_fill_peak);
     m.gullet_over_m += p->gullet_over_m;
+    m.knot_totals.add(p->knot_totals);
     rms_sq += p->current_rms_error_a * p->current_rms_error_a * p->cut_time_s;
     kj_sq += p->kj_rms_rel_error * p->kj_rms_rel_error * p->cut_time_s;
     feed += p->mean_feed_m_min * p->cut_time_s;

@@ -34,7 +34,7 @@ struct Breakdown {
 
 Breakdown breakdown(const std::vector<RunResult>& passes, const plant_sim::Scenario& s);
 
-// The whole breakdown as one run, for a population: sums of times and overcurrents,
+// The whole breakdown as one run, for a population: sums of times, overcurrents and knots,
 // the highest peak and overtravel, the RMS errors and the mean feed weighted by each
 // pass's cut time, every fault; complete and returned only when every planned pass was.
 // The identified values are the first pass's.
