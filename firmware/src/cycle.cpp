@@ -250,10 +250,15 @@ void CarriageCycle::step_cut(const CycleInputs& in, const Config& c, CycleOutput
         v_m_s * v_m_s / (2.0F * c.braking_m_s2) + v_m_s * c.speed_loop_time_constant_s;
     stop = in.position_m + stopping_m >= stop_at_m_;
   }
-  // The cross-check: the load current at no-load means the blade is out of the wood.
+  // The cross-check: the load current at no-load means the blade is out of the wood. A
+  // plane the scan has leaving the wood before the tail ends in air, and the board is
+  // through there: the tail sensor has nothing to say, wherever the wood ends, for the
+  // scan cannot place that end. Its cone is on the largest diameters, so an oval log's
+  // narrow side runs out of wood sooner, by the radius it lacks over the taper per metre.
+  const bool ends_in_air = in.air_from_m > 0.0F;
   if (stop || in.current_gone) {
     ended_by_tail_ = tail_seen_;
-    tail_disagreement_ = !tail_seen_;
+    tail_disagreement_ = !tail_seen_ && !ends_in_air;
     board_length_m_ =
         tail_seen_ ? tail_position_m_ + c.tail_warning_m - face_position_m_ - c.face_beam_to_blade_m
                    : out.cut_position_m;

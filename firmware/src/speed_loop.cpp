@@ -137,7 +137,8 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
                                             !faults.is_latched(Fault::emergency_stop) &&
                                             !faults.is_latched(Fault::drive_not_ready),
                        .position_trusted = odometry_.trusted(),
-                       .wood_from_m = pass_.wood_from_m};
+                       .wood_from_m = pass_.wood_from_m,
+                       .air_from_m = pass_.air_from_m};
   const CycleState before = cycle_.state();
   const CycleOutputs out = cycle_.step(ci, config_, kDt);
   if (out.face_missing) {

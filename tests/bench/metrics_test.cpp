@@ -173,4 +173,29 @@ TEST(Oracle, AnOpeningCutCrossesTheAirAtTheFeedLimitAndEntersAtTheWood) {
             at_least + 1.35 / (kFeedPerRpmMS * 17.9 / log.kj_a_per_rpm(3.0)));
 }
 
+// A log narrower at its exit end, cut outside that end's bark: the board is through where
+// the plane leaves the wood, so the oracle's time and the run's cut end there, and the
+// air after it counts for neither.
+TEST(Oracle, ACutThatEndsInAirEndsWhereTheWoodDoes) {
+  plant_sim::LogSpec spec = uniform_log(3.0, 42.0);
+  spec.exit_diameter_cm = 30.0;
+  spec.setworks = plant_sim::Setworks{18.0, {}, 0.4};
+  const plant_sim::LogProfile log(spec, kKappa);
+  ASSERT_NEAR(log.wood_to_m(), 1.5, 1e-9);
+  ASSERT_EQ(log.wood_from_m(), 0.0);
+  // The entry's 0.15 m, then at least as long as at the feed limit, and no longer than
+  // at the feed for the tallest chord, over 1.35 m.
+  const double entry_s = 0.15 / (8.0 / 60.0);
+  const double oracle_s = bench::oracle_cut_time_s(log, kLimits);
+  EXPECT_GT(oracle_s, entry_s + 1.35 / (80.0 / 60.0));
+  EXPECT_LT(oracle_s, entry_s + 1.35 / (kFeedPerRpmMS * 17.9 / log.kj_a_per_rpm(0.15)));
+  // A steady 0.5 m/s from the face through the wood's end, and 0.4 m of air after it.
+  const auto m = bench::compute_metrics(steady_trace(3.0, 1.9), log, kLimits);
+  ASSERT_TRUE(m.cut_complete);
+  EXPECT_NEAR(m.cut_time_s, 3.0, 1e-6);  // 1.5 m at 0.5 m/s
+  EXPECT_NEAR(m.mean_feed_m_min, 30.0, 1e-4);
+  EXPECT_NEAR(m.throughput_ratio, oracle_s / 3.0, 1e-6);
+  EXPECT_NEAR(m.overtravel_m, 0.4, 1e-9);  // past the wood's end
+}
+
 }  // namespace

@@ -118,4 +118,31 @@ TEST(WholeLog, AnOpeningCutCrossesTheAirAndEntersAtTheWood) {
   }
 }
 
+// The same log loaded large end first (butt-first.json): the first and last planes lie
+// outside the exit end's bark and leave the wood before it. The firmware, given the scan,
+// ends those boards where the current falls, without a tail-sensor fault, and stands
+// still before where a full pass would; the passes through the exit end are as before.
+TEST(WholeLog, ACutThatEndsInAirEndsWhereTheWoodDoes) {
+  const plant_sim::Scenario s = scenario("butt-first");
+  const auto passes = bench::run_passes(s, bench::Controller::self_tuning, true);
+  ASSERT_EQ(passes.size(), 7U);
+  EXPECT_EQ(bench::breakdown_verdict(passes, s), "");
+  for (const std::size_t k : {std::size_t{0}, std::size_t{6}}) {
+    const plant_sim::LogProfile cut(s.log, s.saw.load_coefficient_a_per_rpm_cm, k);
+    ASSERT_LT(cut.wood_to_m(), cut.length_m() - 0.5) << "pass " << k + 1;
+    double furthest_m = 0.0;
+    for (const auto& row : passes[k].trace) {
+      furthest_m = std::max(furthest_m, row.true_x_m);
+    }
+    EXPECT_GT(furthest_m, cut.wood_to_m()) << "pass " << k + 1;
+    EXPECT_LT(furthest_m, cut.length_m() + 0.05) << "pass " << k + 1;
+    EXPECT_TRUE(passes[k].faults.empty()) << "pass " << k + 1;
+    EXPECT_TRUE(passes[k].metrics.cut_complete) << "pass " << k + 1;
+    EXPECT_GT(passes[k].metrics.throughput_ratio, 0.9) << "pass " << k + 1;
+  }
+  for (std::size_t k = 1; k + 1 < passes.size(); ++k) {
+    EXPECT_GT(passes[k].metrics.throughput_ratio, 0.96) << "pass " << k + 1;
+  }
+}
+
 }  // namespace

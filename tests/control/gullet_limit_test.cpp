@@ -70,7 +70,7 @@ TEST(CutHeight, AnUnscannedLogHasNoHeight) {
   EXPECT_EQ(control::tallest_cut_cm(ScannedLog<double>{0.0, 0.0, 0.0}, 5.0, 0.0, 1.0), 0.0);
 }
 
-TEST(CutHeight, APlaneMustReachTheExitEndInWood) {
+TEST(CutHeight, APlaneMustCutTheLogAtOneEndAtLeast) {
   const ScannedLog<double> log{4.0, 40.0, 46.0};
   EXPECT_TRUE(control::plane_in_log(log, 0.0));
   EXPECT_TRUE(control::plane_in_log(log, -19.9));
@@ -78,7 +78,8 @@ TEST(CutHeight, APlaneMustReachTheExitEndInWood) {
   EXPECT_TRUE(control::plane_in_log(log, -22.9));
   EXPECT_FALSE(control::plane_in_log(log, 23.0));  // misses the log
   const ScannedLog<double> reversed{4.0, 46.0, 40.0};
-  EXPECT_FALSE(control::plane_in_log(reversed, 21.0));  // leaves the wood before the exit
+  EXPECT_TRUE(control::plane_in_log(reversed, 21.0));  // leaves the wood before the exit
+  EXPECT_FALSE(control::plane_in_log(reversed, -23.0));
   EXPECT_FALSE(control::plane_in_log(log, std::numeric_limits<double>::quiet_NaN()));
 }
 
@@ -92,6 +93,22 @@ TEST(CutHeight, APlaneOutsideTheEntryEndEntersTheWoodWhereTheConeReachesIt) {
   EXPECT_GT(control::chord_cm(control::scanned_diameter_cm(log, 1.4), 21.0), 0.0);
   EXPECT_EQ(control::wood_from_m(log, 23.0), 0.0);
   EXPECT_EQ(control::wood_from_m(ScannedLog<double>{0.0, 0.0, 0.0}, 5.0), 0.0);
+}
+
+// A log narrower at its exit end: a plane outside that end's bark leaves the wood where
+// the cone's radius falls to it, and enters it at the face.
+TEST(CutHeight, APlaneOutsideTheExitEndLeavesTheWoodWhereTheConeFallsToIt) {
+  const ScannedLog<double> log{4.0, 46.0, 40.0};
+  EXPECT_EQ(control::air_from_m(log, 19.9), 0.0);  // cuts the exit end
+  EXPECT_NEAR(control::air_from_m(log, 21.0), 4.0 * 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(control::air_from_m(log, -22.0), 4.0 * 1.0 / 3.0, 1e-12);
+  EXPECT_EQ(control::wood_from_m(log, 21.0), 0.0);
+  // The chord there is nil, and just before it the plane is in wood.
+  EXPECT_NEAR(control::chord_cm(control::scanned_diameter_cm(log, 8.0 / 3.0), 21.0), 0.0, 1e-5);
+  EXPECT_GT(control::chord_cm(control::scanned_diameter_cm(log, 2.6), 21.0), 0.0);
+  EXPECT_EQ(control::air_from_m(log, 23.0), 0.0);  // misses the log
+  EXPECT_EQ(control::air_from_m(ScannedLog<double>{4.0, 40.0, 46.0}, 21.0), 0.0);
+  EXPECT_EQ(control::air_from_m(ScannedLog<double>{0.0, 0.0, 0.0}, 5.0), 0.0);
 }
 
 }  // namespace

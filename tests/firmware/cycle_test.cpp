@@ -360,6 +360,21 @@ TEST(CycleTable, TheCurrentAloneEndingACutDisagreesWithTheTailSensor) {
   EXPECT_TRUE(c.tail_disagreement());
 }
 
+// A plane the scan has leaving the wood before the tail: the current's fall ends the
+// board where the wood does, wherever that is, and the tail sensor has nothing to say.
+TEST(CycleTable, ACutThatEndsInAirEndsByTheCurrentWithoutDisagreeing) {
+  CarriageCycle c = reach(S::cut);
+  step(c, with(cutting(2.0F, kCutSpeedRpm), [](auto& i) {
+         i.air_from_m = 2.6F;
+         i.current_gone = true;
+       }));
+  ASSERT_EQ(c.state(), S::tail_stop);
+  EXPECT_FALSE(c.last_end_by_tail_sensor());
+  EXPECT_FALSE(c.tail_disagreement());
+  EXPECT_EQ(c.boards_cut(), 1U);
+  EXPECT_NEAR(c.last_board_length_m(), 2.0F - kEntryCamM - 0.02F, 1e-5F);
+}
+
 // A plane that enters the log partway along (a tapered log's opening cut): through the
 // air the carriage runs as on the approach, down to the entry feed before the scanned
 // wood; the entry's length and its give-up distance count from the wood.

@@ -51,7 +51,7 @@ TEST(PassGeometry, EachPassHasItsOwnPlaneOrNone) {
   EXPECT_FLOAT_EQ(g.log.length_m, 4.0F);
 }
 
-TEST(PassGeometry, APlaneMustReachTheScannedLogsExitEnd) {
+TEST(PassGeometry, APlaneMustCutTheScannedLogAtOneEnd) {
   PassGeometry g{};
   EXPECT_TRUE(firmware::admits(g, CycleCommand::start, plane(60.0F)));  // nothing scanned
   firmware::adopt(g, CycleCommand::log_loaded, kLog);
@@ -79,6 +79,23 @@ TEST(PassGeometry, EachPassKnowsWhereItsPlaneMeetsTheWood) {
   firmware::adopt(g, CycleCommand::start, plane(21.0F));
   firmware::adopt(g, CycleCommand::log_loaded, kLog);
   EXPECT_EQ(g.wood_from_m, 0.0F);
+}
+
+// A log loaded large end first: a plane outside the exit end's bark is taken, and the
+// pass knows where it leaves the wood; one through both ends runs to the tail.
+TEST(PassGeometry, EachPassKnowsWhereItsPlaneLeavesTheWood) {
+  PassGeometry g{};
+  firmware::adopt(g, CycleCommand::log_loaded, CycleArguments{3, {4.0F, 46.0F, 40.0F}});
+  EXPECT_TRUE(firmware::admits(g, CycleCommand::start, plane(21.0F)));
+  EXPECT_FALSE(firmware::admits(g, CycleCommand::start, plane(23.0F)));
+  firmware::adopt(g, CycleCommand::start, plane(21.0F));
+  EXPECT_NEAR(g.air_from_m, 8.0F / 3.0F, 1e-5F);
+  EXPECT_EQ(g.wood_from_m, 0.0F);
+  firmware::adopt(g, CycleCommand::next_board, plane(15.0F));
+  EXPECT_EQ(g.air_from_m, 0.0F);
+  firmware::adopt(g, CycleCommand::next_board, plane(21.0F));
+  firmware::adopt(g, CycleCommand::next_board, kNone);
+  EXPECT_EQ(g.air_from_m, 0.0F);
 }
 
 }  // namespace

@@ -158,4 +158,21 @@ TEST(Stem, AnOpeningCutEntersTheWoodWhereTheTaperReachesItsPlane) {
   EXPECT_EQ(LogProfile(round_log(30.0), kKappa).wood_from_m(), 0.0);
 }
 
+// A log narrower at its exit end, cut outside that end's bark: wood from the face to
+// where the cone's radius falls to the plane, air from there.
+TEST(Stem, ACutOutsideTheExitEndLeavesTheWoodWhereTheTaperFallsToItsPlane) {
+  LogSpec log = round_log(42.0);
+  log.exit_diameter_cm = 30.0;  // the radius 21 to 15 cm over 3 m
+  log.setworks = plant_sim::Setworks{-18.0, {}, 0.4};
+  const LogProfile cut(log, kKappa);
+  EXPECT_NEAR(cut.wood_to_m(), 1.5, 1e-9);  // radius 18 cm halfway
+  EXPECT_EQ(cut.wood_from_m(), 0.0);
+  EXPECT_GT(cut.kj_a_per_rpm(1.4), 0.0);
+  EXPECT_EQ(cut.kj_a_per_rpm(1.6), 0.0);
+  EXPECT_EQ(cut.cut_height_cm(1.6), 0.0);
+  log.setworks = plant_sim::Setworks{14.0, {}, 0.4};
+  EXPECT_EQ(LogProfile(log, kKappa).wood_to_m(), log.length_m);
+  EXPECT_EQ(LogProfile(round_log(30.0), kKappa).wood_to_m(), 3.0);
+}
+
 }  // namespace

@@ -72,19 +72,22 @@ constexpr Scalar tallest_cut_cm(const ScannedLog<Scalar>& log, Scalar offset_cm,
              chord_cm(scanned_diameter_cm(log, to_m), offset_cm));
 }
 
-// Whether the plane reaches the log's exit end in wood. It may enter the log partway
-// along, where the log is wider than at its entry end (a tapered log's opening cuts):
-// the blade then runs in air to where the wood starts (wood_from_m). One that leaves the
-// log before its exit end would read the air as the end of its board.
+// Whether the plane cuts the scanned cone at one of its ends at least. It may enter the
+// log partway along, where the log is wider than at its entry end (a tapered log's
+// opening cuts): the blade then runs in air to where the wood starts (wood_from_m). Or it
+// may leave the wood before the exit end, where the log narrows towards it (air_from_m):
+// the board is through when the blade reaches the air. One that misses both ends misses
+// the cone.
 template <Real Scalar>
 constexpr bool plane_in_log(const ScannedLog<Scalar>& log, Scalar offset_cm) {
-  return is_finite(offset_cm) && abs(offset_cm) < log.exit_diameter_cm / Scalar{2};
+  const Scalar wider = max(log.entry_diameter_cm, log.exit_diameter_cm);
+  return is_finite(offset_cm) && abs(offset_cm) < wider / Scalar{2};
 }
 
 // How far along the log the plane enters the wood: 0 where it cuts the entry end, else
 // where the cone's radius reaches the plane. Zero for an unscanned log or a plane that
-// misses the exit end (plane_in_log says which), which the cycle then takes as wood from
-// the face on.
+// misses the cone (plane_in_log says which), which the cycle then takes as wood from the
+// face on.
 template <Real Scalar>
 constexpr Scalar wood_from_m(const ScannedLog<Scalar>& log, Scalar offset_cm) {
   const Scalar entry_r = log.entry_diameter_cm / Scalar{2};
@@ -93,6 +96,19 @@ constexpr Scalar wood_from_m(const ScannedLog<Scalar>& log, Scalar offset_cm) {
     return Scalar{0};
   }
   return log.length_m * (abs(offset_cm) - entry_r) / (exit_r - entry_r);
+}
+
+// How far along the log the plane leaves the wood before the exit end: where the cone's
+// radius falls to the plane. Zero where it cuts the exit end, for an unscanned log and
+// for a plane that misses the cone: the cut then runs to the tail.
+template <Real Scalar>
+constexpr Scalar air_from_m(const ScannedLog<Scalar>& log, Scalar offset_cm) {
+  const Scalar entry_r = log.entry_diameter_cm / Scalar{2};
+  const Scalar exit_r = log.exit_diameter_cm / Scalar{2};
+  if (!(log.length_m > Scalar{0}) || !plane_in_log(log, offset_cm) || abs(offset_cm) < exit_r) {
+    return Scalar{0};
+  }
+  return log.length_m * (entry_r - abs(offset_cm)) / (entry_r - exit_r);
 }
 
 }  // namespace control

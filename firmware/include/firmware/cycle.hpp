@@ -55,7 +55,7 @@ enum class CommandResult : std::uint8_t {
   wrong_state,
   faults_latched,
   log_not_loaded,
-  plane_outside_log,  // the setworks plane does not reach the scanned log's exit end
+  plane_outside_log,  // the setworks plane misses both ends of the scanned log
 };
 
 // What the cycle needs from the rest of the 5 ms tick and from the 40 ms loop.
@@ -77,6 +77,7 @@ struct CycleInputs {
   bool drive_feedback_ok = true;       // tachometer and drive trustworthy (else drive off)
   bool position_trusted = true;        // the odometry has met a cam since its last fault
   float wood_from_m = 0.0F;            // where this pass's plane enters the wood, past the face
+  float air_from_m = 0.0F;             // where it leaves the wood before the tail (0: at it)
 };
 
 struct CycleOutputs {

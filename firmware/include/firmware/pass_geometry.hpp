@@ -25,10 +25,11 @@ struct PassGeometry {
   float offset_cm;                 // the cutting plane's distance from the log's axis
   bool offset_known;
   float wood_from_m;  // where the plane enters the wood past the face: 0 at the face
+  float air_from_m;   // where it leaves the wood before the exit end: 0 at the exit end
 };
 
-// Whether the numbers can be taken: a plane must reach the scanned log's exit end in
-// wood; it may enter the log partway along.
+// Whether the numbers can be taken: a plane must cut the scanned log at one end at least;
+// it may enter the wood partway along, or leave it.
 constexpr bool admits(const PassGeometry& g, CycleCommand c, const CycleArguments& a) {
   const bool plane = (c == CycleCommand::start || c == CycleCommand::next_board) && a.count == 1;
   return !plane || !(g.log.length_m > 0.0F) || control::plane_in_log(g.log, a.value[0]);
@@ -46,6 +47,7 @@ constexpr void adopt(PassGeometry& g, CycleCommand c, const CycleArguments& a) {
     g.offset_known = a.count == 1;
     g.offset_cm = g.offset_known ? a.value[0] : 0.0F;
     g.wood_from_m = g.offset_known ? control::wood_from_m(g.log, g.offset_cm) : 0.0F;
+    g.air_from_m = g.offset_known ? control::air_from_m(g.log, g.offset_cm) : 0.0F;
   }
 }
 

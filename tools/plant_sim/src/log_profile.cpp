@@ -12,26 +12,36 @@ namespace {
 
 constexpr double kTableStepM = 1e-3;
 
-// Where the plane y = s first has a chord: bisection between the entry face and the exit,
-// where the scenario's setworks puts every plane inside the stem.
-double plane_enters_at_m(const LogSpec& log, double offset_cm) {
+// Where the plane y = s has a chord: from the first x to the last, by bisection from the
+// end that has one (the scenario's setworks puts every plane inside one end of the stem).
+// A stem's radius is monotone along it, so the wood is one stretch.
+struct WoodSpan {
+  double from_m;
+  double to_m;
+};
+
+WoodSpan plane_wood_m(const LogSpec& log, double offset_cm) {
   const auto cuts = [&](double x) { return half_chord_cm(section_at(log, x), offset_cm) > 0.0; };
-  if (cuts(0.0)) {
-    return 0.0;
-  }
-  double air = 0.0;
-  double wood = log.length_m;
-  for (int i = 0; i < 40; ++i) {
-    const double mid = 0.5 * (air + wood);
-    (cuts(mid) ? wood : air) = mid;
-  }
-  return wood;
+  const auto edge = [&](double wood, double air) {
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (air + wood);
+      (cuts(mid) ? wood : air) = mid;
+    }
+    return wood;
+  };
+  const bool at_entry = cuts(0.0);
+  const bool at_exit = cuts(log.length_m);
+  return {at_entry ? 0.0 : edge(log.length_m, 0.0),
+          at_exit ? log.length_m : edge(0.0, log.length_m)};
 }
 
 }  // namespace
 
 LogProfile::LogProfile(const LogSpec& log, double load_coefficient_a_per_rpm_cm, std::size_t pass)
-    : log_(log), kappa_(load_coefficient_a_per_rpm_cm), pass_(std::min(pass, passes(log) - 1)) {
+    : log_(log),
+      kappa_(load_coefficient_a_per_rpm_cm),
+      pass_(std::min(pass, passes(log) - 1)),
+      wood_to_m_(log.length_m) {
   if (!log_.single_pass_law()) {
     tabulate();
   }
@@ -54,7 +64,9 @@ void LogProfile::tabulate() {
     crossing_edges_m_.push_back(k.at_m - k.half_length_m);
     crossing_edges_m_.push_back(k.at_m + k.half_length_m);
   }
-  wood_from_m_ = plane_enters_at_m(log_, offset_cm_);
+  const WoodSpan wood = plane_wood_m(log_, offset_cm_);
+  wood_from_m_ = wood.from_m;
+  wood_to_m_ = wood.to_m;
   kj_.resize(steps + 1);
   wood_kj_.resize(steps + 1);
   for (std::size_t i = 0; i <= steps; ++i) {

@@ -88,10 +88,10 @@ std::vector<Whorl> whorls(const json& log, double length_m) {
   return out;
 }
 
-// Every pass's plane must reach the log's exit end in wood. It may enter the stem partway
-// along, where the log is wider than at its entry end (a tapered log's opening cuts); a
-// pass that leaves the stem before the exit end (a short slab at the far end) is not
-// modelled, and a setworks that runs past the log would cut nothing.
+// Every pass's plane must cut the stem at one end at least. It may enter the stem partway
+// along, where the log is wider than at its entry end (a tapered log's opening cuts), or
+// leave it, where the log narrows towards its exit end; a setworks that runs past both
+// would cut nothing.
 Setworks setworks(const json& log, const LogSpec& spec) {
   const json& j = log.at("setworks");
   if (!j.is_object()) {
@@ -99,15 +99,15 @@ Setworks setworks(const json& log, const LogSpec& spec) {
   }
   reject_unknown_keys(j, "log.setworks", {"first_offset_cm", "boards_cm", "kerf_cm"});
   Setworks s{};
-  const double exit_cm = 0.5 * spec.exit_diameter_cm;
+  const double wider_cm = 0.5 * std::max(spec.entry_diameter_cm, spec.exit_diameter_cm);
   const auto within = [&](double offset_cm, const std::string& key) {
-    if (!(std::abs(offset_cm) < exit_cm)) {
+    if (!(std::abs(offset_cm) < wider_cm)) {
       fail(key, "puts its pass's plane " + format_number(offset_cm) +
-                    " cm from the pith, outside the log's exit end (half-width " +
-                    format_number(exit_cm) + " cm)");
+                    " cm from the pith, outside the log's wider end (half-width " +
+                    format_number(wider_cm) + " cm)");
     }
   };
-  s.first_offset_cm = number_at(j, "log.setworks", "first_offset_cm", -exit_cm, exit_cm);
+  s.first_offset_cm = number_at(j, "log.setworks", "first_offset_cm", -wider_cm, wider_cm);
   within(s.first_offset_cm, "log.setworks.first_offset_cm");
   s.kerf_cm = number_at(j, "log.setworks", "kerf_cm", 0.0, 2.0);
   const json& boards = member(j, "log.setworks", "boards_cm");

@@ -49,7 +49,7 @@ Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec&
       drive.torque_lag_s > 0.0 ? -std::expm1(-kPlantStepS / drive.torque_lag_s) : 1.0;
   std::deque<double> seen(delay_steps + 1, x);
   std::vector<Sample> trace;
-  const double length = log.length_m();
+  const double length = log.wood_to_m();  // the board is through where the wood ends
   const auto budget = static_cast<long>(4.0 * (oracle_cut_time_s(log, limits) + 10.0) /
                                         kPlantStepS);  // a run that stalls
   for (long k = 0; k < budget && x <= length + 0.01; ++k) {

@@ -128,13 +128,17 @@ double oracle_cut_time_s(const plant_sim::LogProfile& log, const RunLimits& limi
   // 1/v steps at the entry length and the knot edges, so those are pieces of their own;
   // inside a piece it is smooth but for the kink where the feed limit takes over, and
   // the midpoint rule at 1 mm or finer is exact to well under a millisecond there.
+  // It ends where the board is through: the exit end, or where the plane leaves the wood.
+  const double end_m = log.wood_to_m();
   std::vector<double> edges = log.breakpoints_m();
-  for (const double at : {log.wood_from_m(), log.wood_from_m() + limits.entry_length_m}) {
-    if (at > 0.0 && at < log.length_m()) {
+  std::erase_if(edges, [&](double at) { return at > end_m; });
+  for (const double at : {log.wood_from_m(), log.wood_from_m() + limits.entry_length_m, end_m}) {
+    if (at > 0.0 && at <= end_m) {
       edges.push_back(at);
     }
   }
   std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   constexpr double kStepM = 1e-3;
   double t = 0.0;
   for (std::size_t k = 1; k < edges.size(); ++k) {
@@ -155,7 +159,9 @@ Metrics compute_metrics(const std::vector<Sample>& trace, const plant_sim::LogPr
                         const RunLimits& limits) {
   Metrics m;
   m.oracle_cut_time_s = oracle_cut_time_s(log, limits);
-  const double length = log.length_m();
+  // The cut ends where the board is through: the tail, or the air a plane leaves the wood
+  // for before it.
+  const double length = log.wood_to_m();
   const CutSpan cut = find_cut(trace, length);
   if (cut.start == trace.size()) {
     return m;

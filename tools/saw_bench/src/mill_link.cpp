@@ -26,15 +26,15 @@ std::vector<std::string> blade_settings(const plant_sim::SawSpec& saw) {
           "SET gullet_fill " + link_number(b.fill)};
 }
 
-bool has_opening_cut(const plant_sim::LogSpec& log) {
-  const double entry_r = 0.5 * log.entry_diameter_cm;
+bool has_partial_pass(const plant_sim::LogSpec& log) {
+  const double narrower_r = 0.5 * std::min(log.entry_diameter_cm, log.exit_diameter_cm);
   const std::vector<double> planes = plant_sim::pass_offsets_cm(log);
   return log.setworks && std::any_of(planes.begin(), planes.end(),
-                                     [&](double s) { return std::abs(s) >= entry_r; });
+                                     [&](double s) { return std::abs(s) >= narrower_r; });
 }
 
 std::string loaded_line(const plant_sim::Scenario& s) {
-  if (!s.saw.blade && !has_opening_cut(s.log)) {
+  if (!s.saw.blade && !has_partial_pass(s.log)) {
     return "LOADED";
   }
   const plant_sim::LogSpec& log = s.log;

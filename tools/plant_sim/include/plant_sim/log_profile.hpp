@@ -36,6 +36,9 @@ class LogProfile {
   // Where this pass's plane enters the wood: 0 where it cuts the entry face, further
   // along where it lies outside the entry end (a tapered log's opening cuts).
   double wood_from_m() const { return wood_from_m_; }
+  // Where it leaves the wood: L where it cuts the exit face, short of it where it lies
+  // outside the exit end (a log that narrows towards it). The board is through there.
+  double wood_to_m() const { return wood_to_m_; }
   // How much harder than its clear wood the cut is at x for its knots (axial knots and
   // branches crossing the plane): K_j with them over K_j without, less 1; 0 in clear wood
   // and outside the log.
@@ -67,6 +70,7 @@ class LogProfile {
   std::vector<double> wood_kj_;      // without them, nor the axial knots
   std::vector<double> crossing_edges_m_;
   double wood_from_m_ = 0.0;
+  double wood_to_m_ = 0.0;
 };
 
 }  // namespace plant_sim

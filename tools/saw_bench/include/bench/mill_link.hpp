@@ -18,13 +18,14 @@ std::string link_number(double v);
 // does not know its gullets, nor scans its logs: nothing.
 std::vector<std::string> blade_settings(const plant_sim::SawSpec& saw);
 
-// Whether a pass's plane lies outside the entry end's bark and enters the wood partway
-// along: a mill that plans such opening cuts plans them from a scan.
-bool has_opening_cut(const plant_sim::LogSpec& log);
+// Whether a pass's plane lies outside one end's bark, so that it enters the wood partway
+// along or leaves it before the exit end: a mill that plans such cuts plans them from a
+// scan.
+bool has_partial_pass(const plant_sim::LogSpec& log);
 
 // "LOADED length entry exit", the diameters the scanner's largest at each end (an oval
 // stem's height where it is taller than wide); plain "LOADED" on a saw without a blade
-// sawing a log without an opening cut.
+// sawing a log whose every pass cuts both ends.
 std::string loaded_line(const plant_sim::Scenario& s);
 
 // "START offset" or "NEXT offset": the command and the plane's distance from the pith.
