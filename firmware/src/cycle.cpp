@@ -12,26 +12,38 @@ constexpr float kFaceSearchM = 0.6F;
 constexpr float kEntryGiveUpM = 1.0F;
 // Where the tail stop plans to bring the carriage to rest, past the exit.
 constexpr float kExitOvertravelM = 0.02F;
-// A planned arrival is down to its final speed this far before the point: the carriage
-// trails a decelerating reference by a T_N and needs about 4 T_N more to settle.
+// A planned arrival at a cam is down to its final speed this far before the point: the
+// carriage trails a decelerating reference by a T_N and needs about 4 T_N more to settle,
+// and a heavy log's loop is the slower.
 constexpr float kSettleM = 0.10F;
 // A plane that enters the log partway along is at the entry feed this much before the
-// scanned wood (and kSettleM more): the scan takes the log as a cone on its largest
+// scanned wood (and kAirSettleM more): the scan takes the log as a cone on its largest
 // diameters, so the wood starts no earlier than it says but for a swell between the
 // ends, and a load seen in the air takes the entry feed at once.
 constexpr float kAirMarginM = 0.05F;
+// There the settling is planned tighter than at a cam, where the carriage must stop on
+// it: 4 T_N at the entry feed is 1.6 cm with the configured T_N, and every centimetre of
+// it is sawn at the entry feed. Arriving a little fast costs no more than the margin.
+constexpr float kAirSettleM = 0.03F;
 
-// The fastest forward speed at `position_m` that is down to `final_rpm` kSettleM before
-// `point_m`, with the speed loop's lag planned in (the reference prefilter, then the
-// loop), at no more than the approach feed.
-float arrival_rpm(float point_m, float position_m, float final_rpm, float speed_rpm,
-                  const Config& c) {
+// Where a planned move must be at its final speed, and how fast it may go before.
+struct Arrival {
+  float point_m;
+  float final_rpm;
+  float cap_m_min;
+  float settle_m;  // down to the final speed this far before the point
+};
+
+// The fastest forward speed at `position_m` that is down to the final speed settle_m
+// before the point, with the speed loop's lag planned in (the reference prefilter, then
+// the loop), at no more than the cap.
+float arrival_rpm(const Arrival& a, float position_m, float speed_rpm, const Config& c) {
   const float k1 = c.feed_per_rpm_m_s;
   const float lag_m =
       control::abs(speed_rpm) * k1 * (c.speed_reference_filter_s + c.speed_loop_time_constant_s);
-  const float to_point = point_m - kSettleM - position_m - lag_m;
-  const float profile = approach_speed_rpm(to_point, final_rpm, c.acceleration_m_s2 / k1, k1);
-  return control::min(rpm_from_m_min(c.approach_feed_m_min, k1), profile);
+  const float to_point = a.point_m - a.settle_m - position_m - lag_m;
+  const float profile = approach_speed_rpm(to_point, a.final_rpm, c.acceleration_m_s2 / k1, k1);
+  return control::min(rpm_from_m_min(a.cap_m_min, k1), profile);
 }
 
 }  // namespace
@@ -187,8 +199,11 @@ void CarriageCycle::resolve_takeover(const CycleInputs& in, bool still, float st
 void CarriageCycle::step_approach(const CycleInputs& in, const Config& c, CycleOutputs& out) {
   out.direction = Direction::forward;
   // Down to the entry feed before the cam, so that it arrives at the entry feed, not above.
-  out.target_rpm = arrival_rpm(c.loading_to_entry_m - c.cam_half_width_m, in.position_m,
-                               entry_rpm(c), in.speed_rpm, c);
+  const Arrival cam{.point_m = c.loading_to_entry_m - c.cam_half_width_m,
+                    .final_rpm = entry_rpm(c),
+                    .cap_m_min = c.approach_feed_m_min,
+                    .settle_m = kSettleM};
+  out.target_rpm = arrival_rpm(cam, in.position_m, in.speed_rpm, c);
   if (in.at_entry) {
     face_seen_ = false;
     tail_seen_ = false;
@@ -214,11 +229,16 @@ void CarriageCycle::step_entry(const CycleInputs& in, const Config& c, CycleOutp
     out.cut_position_m = in.position_m - face_position_m_ - c.face_beam_to_blade_m;
     out.cutting = out.cut_position_m >= wood_m;
     out.entry_stalled = out.cut_position_m > wood_m + c.entry_length_m + kEntryGiveUpM;
-    // In the air before it, as on the approach, unless the saw is loaded already.
+    // In the air before it at up to the cut's own feed limit, which no stretch of air can
+    // make worse than the wood the cut may meet at it, and down to the entry feed before
+    // the scanned wood; at the entry feed at once if the saw is loaded already.
     out.in_air = wood_m > 0.0F && !out.cutting && !in.cutting_current;
     if (out.in_air) {
-      out.target_rpm =
-          arrival_rpm(wood_m - kAirMarginM, out.cut_position_m, entry_rpm(c), in.speed_rpm, c);
+      const Arrival wood{.point_m = wood_m - kAirMarginM,
+                         .final_rpm = entry_rpm(c),
+                         .cap_m_min = c.max_cut_feed_m_min,
+                         .settle_m = kAirSettleM};
+      out.target_rpm = arrival_rpm(wood, out.cut_position_m, in.speed_rpm, c);
     }
     if (out.cut_position_m >= wood_m + c.entry_length_m && in.estimator_ready) {
       enter(CycleState::cut);

@@ -183,15 +183,18 @@ control::OutputLimits<float> FeedControl::cut_limits(const Config& c) const {
 // y = K n, whatever a), so a lag the model does not have, the transducer's, biases it
 // no more. The entry's 0.15 m at 8 m/min leave the eight rows room after it.
 //
-// In the entry the saw must show the wood as well (kWoodShare of the setpoint, 0.9 A at
-// 17.9 A, where the entry feed in the smallest log loads it by a few amperes and the air
-// by the current's noise): a plane that enters an unscanned log partway along is in air
-// where the face says wood, and a batch on the air, or on the load's first rise out of
-// it, would take K_j as nil or too low.
+// In the entry the saw must show the wood as well (kWoodShare of the setpoint, 0.45 A at
+// 17.9 A, where the entry feed in the smallest log loads it by a few amperes, an opening
+// cut's sliver by a fraction of one, and the air by the current's noise, 0.07 A in a 40 ms
+// mean): a plane that enters an unscanned log partway along is in air where the face says
+// wood, and a batch on the air, or on the load's first rise out of it, would take K_j as
+// nil or too low. Waiting for a taller sliver (5 %) cost an opening cut 1.6 s more at the
+// entry feed, and took its K_j the worse (0.28 against 0.12 relative RMS error on
+// opening-cuts pass 1; docs/bench.md, "Opening cuts").
 [[gnu::always_inline]] inline bool FeedControl::excited_in_wood(const TickWindow& w,
                                                                 const LoadSample& s) {
   constexpr float kSettleLags = 3.0F;
-  constexpr float kWoodShare = 0.05F;
+  constexpr float kWoodShare = 0.025F;
   if (s.state != CycleState::entry || !w.cutting) {
     return w.cutting;
   }

@@ -395,8 +395,13 @@ TEST(CycleTable, APlaneThatEntersTheLogPartwayCrossesTheAirFasterAndEntersAtTheW
   EXPECT_FALSE(out.cutting);
   EXPECT_TRUE(out.in_air);                      // the drive's entry cap is off
   EXPECT_GT(out.target_rpm, 2.0F * entry_rpm);  // well over the entry feed in the air
-  // Close to the wood, at the entry feed already.
-  out = step(c, blade_at(kWoodM - 0.12F, entry_rpm));
+  // Far from it, at the cut's feed limit: over the approach feed.
+  out = step(c, blade_at(0.3F, 600.0F));
+  EXPECT_FLOAT_EQ(out.target_rpm,
+                  firmware::rpm_from_m_min(kConfig.max_cut_feed_m_min, kConfig.feed_per_rpm_m_s));
+  EXPECT_GT(kConfig.max_cut_feed_m_min, kConfig.approach_feed_m_min);
+  // Close to the wood (its 5 cm margin and the 3 cm to settle), at the entry feed already.
+  out = step(c, blade_at(kWoodM - 0.08F, entry_rpm));
   EXPECT_FALSE(out.cutting);
   EXPECT_FLOAT_EQ(out.target_rpm, entry_rpm);
   // A load in the air (the log wider than scanned) takes the entry feed at once.

@@ -290,4 +290,21 @@ TEST(FeedControl, TheEntrysBatchWaitsForTheWoodsLoad) {
   EXPECT_NEAR(f.estimator().kj_a_per_rpm(), 4.0F / entry, 0.02F * 4.0F / entry);
 }
 
+// An opening cut's sliver: its chord grows from nothing, so the saw shows a fraction of
+// an ampere at the entry feed well before the chord is tall. 2.5 % of the setpoint
+// (0.45 A, over six times the 40 ms mean's noise) is wood; the air's 0.1 A is not.
+TEST(FeedControl, ASliverOfWoodIsWoodToTheEntrysBatch) {
+  FeedControl f;
+  auto t = tuner();
+  const float entry = firmware::entry_rpm(kConfig);
+  for (int i = 0; i < 40; ++i) {
+    f.step(window(CycleState::entry, entry),
+           {CycleState::entry, i == 0 ? CycleState::approach : CycleState::entry, 0.6F, entry,
+            kSetpoint, kLagS, false, entry},
+           kConfig, t);
+  }
+  ASSERT_EQ(f.estimator().health().phase, identification::EstimatorPhase::tracking);
+  EXPECT_NEAR(f.estimator().kj_a_per_rpm(), 0.6F / entry, 0.02F * 0.6F / entry);
+}
+
 }  // namespace

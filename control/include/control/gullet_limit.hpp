@@ -84,18 +84,25 @@ constexpr bool plane_in_log(const ScannedLog<Scalar>& log, Scalar offset_cm) {
   return is_finite(offset_cm) && abs(offset_cm) < wider / Scalar{2};
 }
 
+// Where along the scanned cone its radius is `radius_cm`, which lies between its ends'.
+template <Real Scalar>
+constexpr Scalar cone_radius_at_m(const ScannedLog<Scalar>& log, Scalar radius_cm) {
+  const Scalar entry_r = log.entry_diameter_cm / Scalar{2};
+  const Scalar exit_r = log.exit_diameter_cm / Scalar{2};
+  return log.length_m * (radius_cm - entry_r) / (exit_r - entry_r);
+}
+
 // How far along the log the plane enters the wood: 0 where it cuts the entry end, else
 // where the cone's radius reaches the plane. Zero for an unscanned log or a plane that
 // misses the cone (plane_in_log says which), which the cycle then takes as wood from the
 // face on.
 template <Real Scalar>
 constexpr Scalar wood_from_m(const ScannedLog<Scalar>& log, Scalar offset_cm) {
-  const Scalar entry_r = log.entry_diameter_cm / Scalar{2};
-  const Scalar exit_r = log.exit_diameter_cm / Scalar{2};
-  if (!(log.length_m > Scalar{0}) || !plane_in_log(log, offset_cm) || abs(offset_cm) < entry_r) {
+  if (!(log.length_m > Scalar{0}) || !plane_in_log(log, offset_cm) ||
+      abs(offset_cm) < log.entry_diameter_cm / Scalar{2}) {
     return Scalar{0};
   }
-  return log.length_m * (abs(offset_cm) - entry_r) / (exit_r - entry_r);
+  return cone_radius_at_m(log, abs(offset_cm));
 }
 
 // How far along the log the plane leaves the wood before the exit end: where the cone's
@@ -103,12 +110,11 @@ constexpr Scalar wood_from_m(const ScannedLog<Scalar>& log, Scalar offset_cm) {
 // for a plane that misses the cone: the cut then runs to the tail.
 template <Real Scalar>
 constexpr Scalar air_from_m(const ScannedLog<Scalar>& log, Scalar offset_cm) {
-  const Scalar entry_r = log.entry_diameter_cm / Scalar{2};
-  const Scalar exit_r = log.exit_diameter_cm / Scalar{2};
-  if (!(log.length_m > Scalar{0}) || !plane_in_log(log, offset_cm) || abs(offset_cm) < exit_r) {
+  if (!(log.length_m > Scalar{0}) || !plane_in_log(log, offset_cm) ||
+      abs(offset_cm) < log.exit_diameter_cm / Scalar{2}) {
     return Scalar{0};
   }
-  return log.length_m * (entry_r - abs(offset_cm)) / (entry_r - exit_r);
+  return cone_radius_at_m(log, abs(offset_cm));
 }
 
 }  // namespace control
