@@ -17,9 +17,9 @@ constexpr float kExitOvertravelM = 0.02F;
 // and a heavy log's loop is the slower.
 constexpr float kSettleM = 0.10F;
 // A plane that enters the log partway along is at the entry feed this much before the
-// scanned wood (and kAirSettleM more): the scan takes the log as a cone on its largest
-// diameters, so the wood starts no earlier than it says but for a swell between the
-// ends, and a load seen in the air takes the entry feed at once.
+// scanned wood (and kAirSettleM more): the scan takes the log as a cone between its ends'
+// widths, so the wood starts no earlier than it says but for a swell between the ends,
+// and a load seen in the air takes the entry feed at once.
 constexpr float kAirMarginM = 0.05F;
 // There the settling is planned tighter than at a cam, where the carriage must stop on
 // it: 4 T_N at the entry feed is 1.6 cm with the configured T_N, and every centimetre of
@@ -273,8 +273,9 @@ void CarriageCycle::step_cut(const CycleInputs& in, const Config& c, CycleOutput
   // The cross-check: the load current at no-load means the blade is out of the wood. A
   // plane the scan has leaving the wood before the tail ends in air, and the board is
   // through there: the tail sensor has nothing to say, wherever the wood ends, for the
-  // scan cannot place that end. Its cone is on the largest diameters, so an oval log's
-  // narrow side runs out of wood sooner, by the radius it lacks over the taper per metre.
+  // scan cannot place that end. Its cone is straight between the ends' widths and a stem
+  // is not: a radius a few millimetres off moves the end by that over the taper per
+  // metre, which on a slow taper is a metre.
   const bool ends_in_air = in.air_from_m > 0.0F;
   if (stop || in.current_gone) {
     ended_by_tail_ = tail_seen_;

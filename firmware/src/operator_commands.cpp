@@ -7,7 +7,7 @@
 namespace firmware {
 namespace {
 
-constexpr std::size_t kMaxWords = 4;  // LOADED and its scanned log
+constexpr std::size_t kMaxWords = 6;  // LOADED and its scanned log with its widths
 
 constexpr std::size_t length_of(const char* s) {
   std::size_t n = 0;
@@ -28,30 +28,33 @@ struct Argument {
 };
 
 // LOADED's scanned log: length [m], then its largest diameters [cm] at the end the blade
-// enters and at the end it leaves. START's and NEXT's setworks plane: its distance from
-// the log's axis [cm], either side.
-constexpr Argument kScannedLog[] = {{0.1F, 20.0F}, {5.0F, 200.0F}, {5.0F, 200.0F}};
+// enters and at the end it leaves, and optionally its widths [cm] across the planes at
+// those ends. START's and NEXT's setworks plane: its distance from the log's axis [cm],
+// either side.
+constexpr Argument kScannedLog[] = {
+    {0.1F, 20.0F}, {5.0F, 200.0F}, {5.0F, 200.0F}, {5.0F, 200.0F}, {5.0F, 200.0F}};
 constexpr Argument kPlane[] = {{-100.0F, 100.0F}};
 
 struct CycleWord {
   const char* word;
   CycleCommand command;
-  const Argument* arguments;  // none, or exactly these
+  const Argument* arguments;  // none, or the first `least` of them or all
   std::size_t count;
+  std::size_t least;
 };
 
 constexpr CycleWord kCycleWords[] = {
-    {"LOADED", CycleCommand::log_loaded, kScannedLog, 3},
-    {"START", CycleCommand::start, kPlane, 1},
-    {"STOP", CycleCommand::stop, nullptr, 0},
-    {"HOLD", CycleCommand::hold, nullptr, 0},
-    {"RESUME", CycleCommand::resume, nullptr, 0},
-    {"NEXT", CycleCommand::next_board, kPlane, 1},
-    {"DONE", CycleCommand::last_board, nullptr, 0},
-    {"HOME", CycleCommand::home, nullptr, 0},
-    {"RESET", CycleCommand::reset, nullptr, 0},
-    {"BACKUP", CycleCommand::to_backup, nullptr, 0},
-    {"COMPUTER", CycleCommand::to_computer, nullptr, 0},
+    {"LOADED", CycleCommand::log_loaded, kScannedLog, 5, 3},
+    {"START", CycleCommand::start, kPlane, 1, 1},
+    {"STOP", CycleCommand::stop, nullptr, 0, 0},
+    {"HOLD", CycleCommand::hold, nullptr, 0, 0},
+    {"RESUME", CycleCommand::resume, nullptr, 0, 0},
+    {"NEXT", CycleCommand::next_board, kPlane, 1, 1},
+    {"DONE", CycleCommand::last_board, nullptr, 0, 0},
+    {"HOME", CycleCommand::home, nullptr, 0, 0},
+    {"RESET", CycleCommand::reset, nullptr, 0, 0},
+    {"BACKUP", CycleCommand::to_backup, nullptr, 0, 0},
+    {"COMPUTER", CycleCommand::to_computer, nullptr, 0, 0},
 };
 
 }  // namespace
@@ -111,13 +114,13 @@ std::size_t tokenize(const char* line, std::size_t length, Token* tokens, bool& 
   return count;
 }
 
-// The numbers after a cycle command's word, none or all of them, each in its range; a
-// refusal is answered here and nothing is forwarded.
+// The numbers after a cycle command's word, none, the leading ones it needs, or all of
+// them, each in its range; a refusal is answered here and nothing is forwarded.
 template <typename Token>
 bool read_arguments(const CycleWord& c, const Token* t, std::size_t n, CycleArguments& out,
                     LinkTransmitter& tx) {
   out.count = n - 1;
-  if (out.count != 0 && out.count != c.count) {
+  if (out.count != 0 && out.count != c.count && out.count != c.least) {
     tx.error(ErrorCode::syntax, c.count == 0 ? "takes no argument" : "wrong number of arguments");
     return false;
   }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 namespace {
@@ -109,6 +110,25 @@ TEST(CutHeight, APlaneOutsideTheExitEndLeavesTheWoodWhereTheConeFallsToIt) {
   EXPECT_EQ(control::air_from_m(log, 23.0), 0.0);  // misses the log
   EXPECT_EQ(control::air_from_m(ScannedLog<double>{4.0, 40.0, 46.0}, 21.0), 0.0);
   EXPECT_EQ(control::air_from_m(ScannedLog<double>{0.0, 0.0, 0.0}, 5.0), 0.0);
+}
+
+// An oval log, taller than wide: its widths place the planes, its largest diameters give
+// the chord's height.
+TEST(CutHeight, AnOvalLogsWidthsPlaceThePlanesAndItsHeightsTheChord) {
+  const ScannedLog<double> oval{4.0, 40.0, 46.0, 36.0, 42.0};
+  EXPECT_DOUBLE_EQ(control::section_chord_cm(40.0, 36.0, 0.0), 40.0);
+  EXPECT_NEAR(control::section_chord_cm(40.0, 36.0, 9.0), 40.0 * std::sqrt(0.75), 1e-12);
+  EXPECT_EQ(control::section_chord_cm(40.0, 36.0, 18.0), 0.0);
+  EXPECT_EQ(control::section_chord_cm(40.0, 0.0, 1.0), 0.0);
+  EXPECT_NEAR(control::tallest_cut_cm(oval, 15.0, 0.0, 0.0), 40.0 * std::sqrt(1.0 - 25.0 / 36.0),
+              1e-12);
+  EXPECT_TRUE(control::plane_in_log(oval, 20.9));
+  EXPECT_FALSE(control::plane_in_log(oval, 21.0));  // inside the 46 cm, outside the 42
+  // Outside the entry end's 18 cm half-width: the wood from where the width reaches it.
+  EXPECT_NEAR(control::wood_from_m(oval, 19.0), 4.0 / 3.0, 1e-12);
+  EXPECT_EQ(control::wood_from_m(ScannedLog<double>{4.0, 40.0, 46.0}, 19.0), 0.0);
+  const ScannedLog<double> reversed{4.0, 46.0, 40.0, 42.0, 36.0};
+  EXPECT_NEAR(control::air_from_m(reversed, 19.0), 8.0 / 3.0, 1e-12);
 }
 
 }  // namespace

@@ -98,4 +98,18 @@ TEST(PassGeometry, EachPassKnowsWhereItsPlaneLeavesTheWood) {
   EXPECT_EQ(g.air_from_m, 0.0F);
 }
 
+// An oval log's widths come with its diameters, and the planes are placed on them.
+TEST(PassGeometry, AnOvalLogsWidthsPlaceItsPlanes) {
+  PassGeometry g{};
+  firmware::adopt(g, CycleCommand::log_loaded,
+                  CycleArguments{5, {4.0F, 40.0F, 46.0F, 36.0F, 42.0F}});
+  EXPECT_FLOAT_EQ(g.log.entry_width_cm, 36.0F);
+  EXPECT_FLOAT_EQ(g.log.exit_width_cm, 42.0F);
+  EXPECT_FALSE(firmware::admits(g, CycleCommand::start, plane(21.5F)));
+  firmware::adopt(g, CycleCommand::start, plane(19.0F));
+  EXPECT_NEAR(g.wood_from_m, 4.0F / 3.0F, 1e-5F);
+  firmware::adopt(g, CycleCommand::log_loaded, kLog);  // a round log's: no widths
+  EXPECT_EQ(g.log.entry_width_cm, 0.0F);
+}
+
 }  // namespace

@@ -214,17 +214,35 @@ TEST_F(Protocol, TheScannedLogAndThePlaneSetTheGulletLimit) {
   EXPECT_EQ(gullet(), "none");  // switched off
 }
 
+// An oval log's widths across the planes place them; its largest diameters, the height
+// along them, still give the cut's height.
+TEST_F(Protocol, AnOvalLogsWidthsPlaceThePlanes) {
+  ASSERT_EQ(sim_.command("COMPUTER"), "OK");
+  sim_.run_for_ms(50);
+  EXPECT_EQ(sim_.command("LOADED 4 40 46 36 42"), "OK");
+  EXPECT_EQ(sim_.command("START 21.5"), "ERR 3 plane outside the scanned log");  // 42 cm wide
+  EXPECT_EQ(sim_.command("START -15"), "OK");
+  sim_.run_for_ms(200);
+  // The entry end's chord is 40 sqrt(1 - (30 / 36)^2) = 22.11 cm, not the round 26.46: a
+  // 1.104 mm bite, 0.869 m/s, held 2 % under.
+  const std::string status = sim_.command("STATUS");
+  EXPECT_NE(status.find(" gullet_m_min=51.1"), std::string::npos) << status;
+}
+
 TEST_F(Protocol, BadInputGetsAnErrorAndChangesNothing) {
   const std::string before = sim_.command("GET current_setpoint_a");
   EXPECT_EQ(sim_.command("FLY"), "ERR 1 unknown command");
   EXPECT_EQ(sim_.command(std::string(200, 'A')), "ERR 4 line too long");
-  EXPECT_EQ(sim_.command("SET current_setpoint_a 10 11 12"), "ERR 6 too many words");
+  EXPECT_EQ(sim_.command("SET current_setpoint_a 10 11 12 13 14"), "ERR 6 too many words");
   EXPECT_EQ(sim_.command("SET current_setpoint_a 10 11"), "ERR 6 wrong number of arguments");
   EXPECT_EQ(sim_.command("STOP now"), "ERR 6 takes no argument");
   EXPECT_EQ(sim_.command("START now"), "ERR 2 bad number");
   EXPECT_EQ(sim_.command("START 5 6"), "ERR 6 wrong number of arguments");
   EXPECT_EQ(sim_.command("START 120"), "ERR 3 out of range");
   EXPECT_EQ(sim_.command("LOADED 4 40"), "ERR 6 wrong number of arguments");
+  EXPECT_EQ(sim_.command("LOADED 4 40 46 38"), "ERR 6 wrong number of arguments");
+  EXPECT_EQ(sim_.command("LOADED 4 40 46 38 44 1"), "ERR 6 too many words");
+  EXPECT_EQ(sim_.command("LOADED 4 40 46 38 300"), "ERR 3 out of range");
   EXPECT_EQ(sim_.command("LOADED 4 40 nan"), "ERR 2 bad number");
   EXPECT_EQ(sim_.command("LOADED 0.05 40 46"), "ERR 3 out of range");
   sim_.inject({'S', 'E', 'T', 0x00, 0xFF, 0x1B, '\n'});

@@ -34,23 +34,36 @@ constexpr Scalar gullet_feed_m_s(const Blade<Scalar>& b, Scalar height_cm) {
 }
 
 // The log as a scanner gives it: its length and its largest diameters at the end the
-// blade enters and the end it leaves, taken as a round cone between them. Length 0: not
-// scanned. The largest diameter makes an oval section's chord come out no shorter than
-// it is, so the limit errs towards the slower feed.
+// blade enters and the end it leaves, and optionally its widths across the planes there;
+// taken as a cone of oval sections between them, as tall as the largest diameter and as
+// wide as the width. Length 0: not scanned. The largest diameter makes an oval section's
+// chord come out no shorter than it is, so the limit errs towards the slower feed; the
+// width places the planes, which the setworks sets across it.
 template <Real Scalar>
 struct ScannedLog {
   Scalar length_m;
   Scalar entry_diameter_cm;
   Scalar exit_diameter_cm;
+  // The widths across the setworks' travel, along which the planes' offsets run: an oval
+  // stem is narrower that way than its largest diameter where it lies taller than wide.
+  // 0: as the diameter (a round log, or a scanner that gives one diameter an end).
+  Scalar entry_width_cm = Scalar{0};
+  Scalar exit_width_cm = Scalar{0};
 };
 
-// The chord a plane `offset_cm` from the axis cuts through a round section: 0 if it
-// misses.
+// The chord a plane `offset_cm` from the axis cuts through an oval section `width_cm`
+// wide across the planes and `height_cm` tall along them: 0 if it misses.
+template <Real Scalar>
+constexpr Scalar section_chord_cm(Scalar height_cm, Scalar width_cm, Scalar offset_cm) {
+  const Scalar u = Scalar{2} * offset_cm / width_cm;
+  const Scalar square = Scalar{1} - u * u;
+  return width_cm > Scalar{0} && square > Scalar{0} ? height_cm * sqrt(square) : Scalar{0};
+}
+
+// The same through a round section.
 template <Real Scalar>
 constexpr Scalar chord_cm(Scalar diameter_cm, Scalar offset_cm) {
-  const Scalar r = diameter_cm / Scalar{2};
-  const Scalar square = r * r - offset_cm * offset_cm;
-  return square > Scalar{0} ? Scalar{2} * sqrt(square) : Scalar{0};
+  return section_chord_cm(diameter_cm, diameter_cm, offset_cm);
 }
 
 template <Real Scalar>
@@ -59,17 +72,38 @@ constexpr Scalar scanned_diameter_cm(const ScannedLog<Scalar>& log, Scalar x_m) 
   return log.entry_diameter_cm + (log.exit_diameter_cm - log.entry_diameter_cm) * at;
 }
 
+template <Real Scalar>
+constexpr Scalar entry_width_cm(const ScannedLog<Scalar>& log) {
+  return log.entry_width_cm > Scalar{0} ? log.entry_width_cm : log.entry_diameter_cm;
+}
+
+template <Real Scalar>
+constexpr Scalar exit_width_cm(const ScannedLog<Scalar>& log) {
+  return log.exit_width_cm > Scalar{0} ? log.exit_width_cm : log.exit_diameter_cm;
+}
+
+template <Real Scalar>
+constexpr Scalar scanned_width_cm(const ScannedLog<Scalar>& log, Scalar x_m) {
+  const Scalar at = clamp(x_m, Scalar{0}, log.length_m) / log.length_m;
+  return entry_width_cm(log) + (exit_width_cm(log) - entry_width_cm(log)) * at;
+}
+
+template <Real Scalar>
+constexpr Scalar scanned_chord_cm(const ScannedLog<Scalar>& log, Scalar x_m, Scalar offset_cm) {
+  return section_chord_cm(scanned_diameter_cm(log, x_m), scanned_width_cm(log, x_m), offset_cm);
+}
+
 // The tallest cut of the plane `offset_cm` from the axis over [from_m, to_m] of the log:
-// the chord grows with the diameter, which is linear along the log, so the tallest is at
-// one end of the span. Zero when the log is not scanned.
+// the chord grows with the diameter and the width, which are linear along the log and
+// taper the same way on a stem, so the tallest is at one end of the span. Zero when the
+// log is not scanned.
 template <Real Scalar>
 constexpr Scalar tallest_cut_cm(const ScannedLog<Scalar>& log, Scalar offset_cm, Scalar from_m,
                                 Scalar to_m) {
   if (!(log.length_m > Scalar{0})) {
     return Scalar{0};
   }
-  return max(chord_cm(scanned_diameter_cm(log, from_m), offset_cm),
-             chord_cm(scanned_diameter_cm(log, to_m), offset_cm));
+  return max(scanned_chord_cm(log, from_m, offset_cm), scanned_chord_cm(log, to_m, offset_cm));
 }
 
 // Whether the plane cuts the scanned cone at one of its ends at least. It may enter the
@@ -80,16 +114,17 @@ constexpr Scalar tallest_cut_cm(const ScannedLog<Scalar>& log, Scalar offset_cm,
 // the cone.
 template <Real Scalar>
 constexpr bool plane_in_log(const ScannedLog<Scalar>& log, Scalar offset_cm) {
-  const Scalar wider = max(log.entry_diameter_cm, log.exit_diameter_cm);
+  const Scalar wider = max(entry_width_cm(log), exit_width_cm(log));
   return is_finite(offset_cm) && abs(offset_cm) < wider / Scalar{2};
 }
 
-// Where along the scanned cone its radius is `radius_cm`, which lies between its ends'.
+// Where along the scanned log its half-width across the planes is `half_cm`, which lies
+// between its ends'.
 template <Real Scalar>
-constexpr Scalar cone_radius_at_m(const ScannedLog<Scalar>& log, Scalar radius_cm) {
-  const Scalar entry_r = log.entry_diameter_cm / Scalar{2};
-  const Scalar exit_r = log.exit_diameter_cm / Scalar{2};
-  return log.length_m * (radius_cm - entry_r) / (exit_r - entry_r);
+constexpr Scalar cone_radius_at_m(const ScannedLog<Scalar>& log, Scalar half_cm) {
+  const Scalar entry_r = entry_width_cm(log) / Scalar{2};
+  const Scalar exit_r = exit_width_cm(log) / Scalar{2};
+  return log.length_m * (half_cm - entry_r) / (exit_r - entry_r);
 }
 
 // How far along the log the plane enters the wood: 0 where it cuts the entry end, else
@@ -99,7 +134,7 @@ constexpr Scalar cone_radius_at_m(const ScannedLog<Scalar>& log, Scalar radius_c
 template <Real Scalar>
 constexpr Scalar wood_from_m(const ScannedLog<Scalar>& log, Scalar offset_cm) {
   if (!(log.length_m > Scalar{0}) || !plane_in_log(log, offset_cm) ||
-      abs(offset_cm) < log.entry_diameter_cm / Scalar{2}) {
+      abs(offset_cm) < entry_width_cm(log) / Scalar{2}) {
     return Scalar{0};
   }
   return cone_radius_at_m(log, abs(offset_cm));
@@ -111,7 +146,7 @@ constexpr Scalar wood_from_m(const ScannedLog<Scalar>& log, Scalar offset_cm) {
 template <Real Scalar>
 constexpr Scalar air_from_m(const ScannedLog<Scalar>& log, Scalar offset_cm) {
   if (!(log.length_m > Scalar{0}) || !plane_in_log(log, offset_cm) ||
-      abs(offset_cm) < log.exit_diameter_cm / Scalar{2}) {
+      abs(offset_cm) < exit_width_cm(log) / Scalar{2}) {
     return Scalar{0};
   }
   return cone_radius_at_m(log, abs(offset_cm));

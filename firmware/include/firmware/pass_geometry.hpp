@@ -11,11 +11,12 @@
 
 namespace firmware {
 
-// A cycle command's numbers: LOADED's scanned log (length, entry and exit diameters),
-// START's and NEXT's setworks plane; none for the others.
+// A cycle command's numbers: LOADED's scanned log (length, entry and exit diameters, and
+// optionally the widths across the planes at each end), START's and NEXT's setworks
+// plane; none for the others.
 struct CycleArguments {
   std::size_t count;
-  float value[3];
+  float value[5];
 };
 
 // Without a scanned log or a plane the cut's height is unknown, and the gullet limit does
@@ -40,8 +41,9 @@ constexpr bool admits(const PassGeometry& g, CycleCommand c, const CycleArgument
 constexpr void adopt(PassGeometry& g, CycleCommand c, const CycleArguments& a) {
   if (c == CycleCommand::log_loaded) {
     g = PassGeometry{};
-    if (a.count == 3) {
-      g.log = {a.value[0], a.value[1], a.value[2]};
+    if (a.count == 3 || a.count == 5) {
+      g.log = {a.value[0], a.value[1], a.value[2], a.count == 5 ? a.value[3] : 0.0F,
+               a.count == 5 ? a.value[4] : 0.0F};
     }
   } else if (c == CycleCommand::start || c == CycleCommand::next_board) {
     g.offset_known = a.count == 1;
