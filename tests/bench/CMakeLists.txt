@@ -1,5 +1,6 @@
 saw_add_test(bench_cli_test SOURCES cli_test.cpp LIBS bench_core)
 saw_add_test(bench_metrics_test SOURCES metrics_test.cpp LIBS bench_core)
+saw_add_test(bench_mill_link_test SOURCES mill_link_test.cpp LIBS bench_core)
 saw_add_test(bench_population_test SOURCES population_test.cpp LIBS bench_core)
 saw_add_test(bench_outputs_test SOURCES outputs_test.cpp LIBS bench_core)
 # The paper's scenario against the issue's thresholds, and saw-bench as a user runs it.

@@ -19,11 +19,13 @@ bench::PopulationRanges whole() {
 }
 
 // Each draw reads back through the scenario loader, so its keys are in range; its planes
-// run from near the bark at the narrower end towards the far side.
+// run from near the bark at the narrower end, or for some logs the wider, towards the far
+// side, so that some passes meet or leave the wood partway along.
 TEST(WholeLogDraw, EveryLogLoadsWithItsPasses) {
   const auto saw = saw::test::paper_scenario();
   bool frozen = false;
   bool rotten = false;
+  int partial = 0;
   for (int i = 0; i < 300; ++i) {
     const plant_sim::Scenario s = bench::random_log(3, i, saw, whole());
     const auto back = plant_sim::parse_scenario(bench::scenario_json(s).dump());
@@ -37,11 +39,14 @@ TEST(WholeLogDraw, EveryLogLoadsWithItsPasses) {
     EXPECT_LE(passes, 10U) << s.name;
     const double half_cm = 0.5 * std::min(log.entry_diameter_cm, log.exit_diameter_cm);
     EXPECT_GE(log.setworks->first_offset_cm, half_cm - 4.0);
+    partial += log.setworks->first_offset_cm >= half_cm ? 1 : 0;
     frozen = frozen || log.radial_hardness.back().factor > 1.2;
     rotten = rotten || log.radial_hardness.front().factor < 0.8;
   }
   EXPECT_TRUE(frozen) << "some logs have a frozen shell";
   EXPECT_TRUE(rotten) << "some logs have heart rot";
+  EXPECT_GT(partial, 20) << "some logs' first pass meets or leaves the wood partway along";
+  EXPECT_LT(partial, 100) << "most are opened inside the narrower end's bark";
 }
 
 // The branches rise towards the top, the small end, whichever face enters first.

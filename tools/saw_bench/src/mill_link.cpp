@@ -15,22 +15,23 @@ std::string link_number(double v) {
   return out.str();
 }
 
-std::vector<std::string> blade_settings(const plant_sim::SawSpec& saw) {
-  if (!saw.blade) {
-    return {};
-  }
-  const plant_sim::BladeSpec& b = *saw.blade;
-  return {"SET blade_pitch_mm " + link_number(b.pitch_mm),
-          "SET gullet_area_mm2 " + link_number(b.gullet_area_mm2),
-          "SET blade_speed_m_s " + link_number(b.speed_m_s),
-          "SET gullet_fill " + link_number(b.fill)};
-}
-
 bool has_partial_pass(const plant_sim::LogSpec& log) {
   const double narrower_r = 0.5 * std::min(log.entry_diameter_cm, log.exit_diameter_cm);
   const std::vector<double> planes = plant_sim::pass_offsets_cm(log);
   return log.setworks && std::any_of(planes.begin(), planes.end(),
                                      [&](double s) { return std::abs(s) >= narrower_r; });
+}
+
+std::vector<std::string> blade_settings(const plant_sim::Scenario& s) {
+  if (!s.saw.blade) {
+    return has_partial_pass(s.log) ? std::vector<std::string>{"SET gullet_fill 0"}
+                                   : std::vector<std::string>{};
+  }
+  const plant_sim::BladeSpec& b = *s.saw.blade;
+  return {"SET blade_pitch_mm " + link_number(b.pitch_mm),
+          "SET gullet_area_mm2 " + link_number(b.gullet_area_mm2),
+          "SET blade_speed_m_s " + link_number(b.speed_m_s),
+          "SET gullet_fill " + link_number(b.fill)};
 }
 
 std::string loaded_line(const plant_sim::Scenario& s) {
@@ -39,9 +40,14 @@ std::string loaded_line(const plant_sim::Scenario& s) {
   }
   const plant_sim::LogSpec& log = s.log;
   const double largest = std::max(1.0, log.ovality);
-  return "LOADED " + link_number(log.length_m) + " " +
-         link_number(largest * log.entry_diameter_cm) + " " +
-         link_number(largest * log.exit_diameter_cm);
+  std::string line = "LOADED " + link_number(log.length_m) + " " +
+                     link_number(largest * log.entry_diameter_cm) + " " +
+                     link_number(largest * log.exit_diameter_cm);
+  // Taller than wide, the stem's widths across the planes are its diameters.
+  if (log.ovality > 1.0) {
+    line += " " + link_number(log.entry_diameter_cm) + " " + link_number(log.exit_diameter_cm);
+  }
+  return line;
 }
 
 std::string pass_line(const std::string& command, double offset_cm) {

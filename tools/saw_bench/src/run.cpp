@@ -242,7 +242,7 @@ bool set_up(rig::VirtualSaw& saw, const plant_sim::Scenario& scenario, Controlle
   // The operator's setpoint, and nothing of the plant: the firmware finds the rest.
   std::vector<std::string> setup = {"SET current_setpoint_a " +
                                     link_number(scenario.saw.current_limit_a)};
-  const auto blade = blade_settings(scenario.saw);
+  const auto blade = blade_settings(scenario);
   setup.insert(setup.end(), blade.begin(), blade.end());
   // The constant feed depends on the limits the settings leave: it is set after them.
   if (controller != Controller::constant_feed) {

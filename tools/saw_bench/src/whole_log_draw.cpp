@@ -59,10 +59,12 @@ void draw_whorls(Random& rng, bool butt_first, const WholeLogRanges& r, plant_si
   }
 }
 
-// From inside the bark at the narrower end on the blade's side, board after board, to no
-// nearer the far side's bark than last_inside_cm.
-void draw_setworks(Random& rng, const WholeLogRanges& r, plant_sim::LogSpec& log) {
-  const double half_cm = 0.5 * std::min(log.entry_diameter_cm, log.exit_diameter_cm);
+// From inside the bark at the narrower end on the blade's side (or, for a share of the
+// logs, the wider end), board after board, to no nearer that end's bark on the far side
+// than last_inside_cm.
+void draw_setworks(Random& rng, bool from_wide, const WholeLogRanges& r, plant_sim::LogSpec& log) {
+  const double half_cm = 0.5 * (from_wide ? std::max(log.entry_diameter_cm, log.exit_diameter_cm)
+                                          : std::min(log.entry_diameter_cm, log.exit_diameter_cm));
   plant_sim::Setworks s{half_cm - rng.uniform(r.opening_inside_cm), {}, rng.uniform(r.kerf_cm)};
   double plane_cm = s.first_offset_cm;
   while (static_cast<int>(s.boards_cm.size()) + 1 < r.passes_max) {
@@ -85,7 +87,11 @@ void draw_whole_log(std::uint64_t stream_seed, bool butt_first, const WholeLogRa
   log.ovality = rng.uniform(ranges.ovality);
   draw_radial(rng, ranges, log);
   draw_whorls(rng, butt_first, ranges, log);
-  draw_setworks(rng, ranges, log);
+  // Which end's bark sets the planes comes from a stream of its own: the choice moves no
+  // other draw, so a log set from the narrower end is the same log either way.
+  constexpr std::uint64_t kSideStream = 0x51DE;
+  Random side(stream_seed ^ kSideStream);
+  draw_setworks(rng, side.uniform(kUnit) < ranges.wide_end_share, ranges, log);
 }
 
 }  // namespace bench

@@ -15,8 +15,10 @@ namespace bench {
 std::string link_number(double v);
 
 // The blade's four parameters from the saw's blade. A saw without one is a mill that
-// does not know its gullets, nor scans its logs: nothing.
-std::vector<std::string> blade_settings(const plant_sim::SawSpec& saw);
+// does not know its gullets, nor scans its logs: nothing; but where it scans a log all the
+// same, for a pass outside one end's bark, it switches the gullet limit off, which would
+// otherwise bound the feed by the firmware's own default blade, not that saw's.
+std::vector<std::string> blade_settings(const plant_sim::Scenario& s);
 
 // Whether a pass's plane lies outside one end's bark, so that it enters the wood partway
 // along or leaves it before the exit end: a mill that plans such cuts plans them from a
@@ -24,8 +26,9 @@ std::vector<std::string> blade_settings(const plant_sim::SawSpec& saw);
 bool has_partial_pass(const plant_sim::LogSpec& log);
 
 // "LOADED length entry exit", the diameters the scanner's largest at each end (an oval
-// stem's height where it is taller than wide); plain "LOADED" on a saw without a blade
-// sawing a log whose every pass cuts both ends.
+// stem's height where it is taller than wide), and then for such a stem its widths across
+// the planes at each end; plain "LOADED" on a saw without a blade sawing a log whose every
+// pass cuts both ends.
 std::string loaded_line(const plant_sim::Scenario& s);
 
 // "START offset" or "NEXT offset": the command and the plane's distance from the pith.

@@ -1,7 +1,8 @@
 // A population's whole logs (tools/scenarios/README.md, "The whole log"): a slightly oval
 // stem, sapwood softer than the heartwood (some frozen at the shell, some rotten at the
 // heart), whorls of branches at intervals up the stem, and a setworks that opens near the
-// bark at the narrower end and takes boards to near the bark on the far side.
+// bark at the narrower end (or, for some logs, the wider) and takes boards to near the
+// bark on the far side.
 // docs/bench.md gives the distributions and the reasoning.
 #pragma once
 
@@ -27,7 +28,11 @@ struct WholeLogRanges {
   double branch_hardness[2] = {2.0, 3.2};
   double rise_deg[2] = {20.0, 45.0};         // towards the top, the small end
   double azimuth_jitter_deg = 15.0;          // about even spacing round the stem
-  double opening_inside_cm[2] = {2.0, 4.0};  // the first plane inside the narrower end's bark
+  double opening_inside_cm[2] = {2.0, 4.0};  // the first plane inside the chosen end's bark
+  // Of the logs, those whose planes are set from the wider end's bark: on a tapered log
+  // the outer ones lie outside the narrower end's, so they meet the wood partway along
+  // (small end first) or leave it (butt first). The rest are set from the narrower end's.
+  double wide_end_share = 0.25;
   double board_cm[2] = {2.5, 5.0};
   double kerf_cm[2] = {0.3, 0.45};
   double last_inside_cm = 3.0;  // no plane nearer the bark on the far side than this
