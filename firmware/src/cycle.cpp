@@ -25,6 +25,9 @@ constexpr float kAirMarginM = 0.05F;
 // it: 4 T_N at the entry feed is 1.6 cm with the configured T_N, and every centimetre of
 // it is sawn at the entry feed. Arriving a little fast costs no more than the margin.
 constexpr float kAirSettleM = 0.03F;
+// Past a scanned pass's entry, a sliver too faint to identify has its feed doubled this
+// often (step_sliver).
+constexpr float kSliverStepM = 0.10F;
 
 // Where a planned move must be at its final speed, and how fast it may go before.
 struct Arrival {
@@ -73,6 +76,7 @@ bool CarriageCycle::moving_state() const {
 void CarriageCycle::enter(CycleState s) {
   state_ = s;
   reaching_cam_ = false;
+  sliver_rpm_ = 0.0F;  // an entry, new or resumed, starts at the entry feed
 }
 
 // The commands that always act, faults or not: they only ever make the carriage safer
@@ -240,9 +244,41 @@ void CarriageCycle::step_entry(const CycleInputs& in, const Config& c, CycleOutp
                          .settle_m = kAirSettleM};
       out.target_rpm = arrival_rpm(wood, out.cut_position_m, in.speed_rpm, c);
     }
+    step_sliver(in, c, out);
     if (out.cut_position_m >= wood_m + c.entry_length_m && in.estimator_ready) {
       enter(CycleState::cut);
     }
+  }
+}
+
+// Past the entry of a pass whose plane the scan puts in wood, the estimate not in and the
+// load too faint for the entry's batch to count (a sliver: a plane near the bark, whose
+// chord is short or grows from nothing on a slow taper): the feed doubles every
+// kSliverStepM, up to the approach feed. The load is proportional to the feed, so the
+// batch sees the wood sooner; a load under 2.5 % of the setpoint doubled, with what the
+// chord grows over kSliverStepM, is a few per cent of it. Once the load counts, the feed
+// holds for the batch's rows; a loaded saw takes the entry feed at once. Without a scan a
+// faint load may be air where the face says wood (an opening cut), and the wood would be
+// met above the entry feed: the entry feed holds.
+void CarriageCycle::step_sliver(const CycleInputs& in, const Config& c, CycleOutputs& out) {
+  const float wood_m = in.wood_from_m;
+  const bool past_entry = in.plane_scanned && out.cut_position_m >= wood_m + c.entry_length_m;
+  if (!past_entry || in.estimator_ready || in.cutting_current) {
+    sliver_rpm_ = 0.0F;
+    return;
+  }
+  if (!(sliver_rpm_ > 0.0F)) {
+    sliver_rpm_ = entry_rpm(c);
+    sliver_step_at_m_ = out.cut_position_m;
+  }
+  if (in.faint_load && out.cut_position_m >= sliver_step_at_m_) {
+    sliver_rpm_ =
+        control::min(2.0F * sliver_rpm_, rpm_from_m_min(c.approach_feed_m_min, c.feed_per_rpm_m_s));
+    sliver_step_at_m_ = out.cut_position_m + kSliverStepM;
+  }
+  out.sliver = sliver_rpm_ > entry_rpm(c);
+  if (out.sliver) {
+    out.target_rpm = sliver_rpm_;
   }
 }
 

@@ -17,6 +17,8 @@ constexpr float kDt = kLoadPeriod.as_seconds();
 constexpr float kGoneShare = 0.1F;
 constexpr float kSeenShare = 0.25F;
 constexpr std::uint32_t kGoneWindows = 3;
+// The entry's batch counts the wood from this share of the setpoint (excited_in_wood).
+constexpr float kWoodShare = 0.025F;
 // A true-RMS converter filters the square of the current: its reading reaches 90 % of a
 // step when 1 - e^(-t/tau) = 0.81, at t90 = 1.66 tau (docs/plant.md).
 constexpr float kT90PerTimeConstant = 1.66F;
@@ -194,7 +196,6 @@ control::OutputLimits<float> FeedControl::cut_limits(const Config& c) const {
 [[gnu::always_inline]] inline bool FeedControl::excited_in_wood(const TickWindow& w,
                                                                 const LoadSample& s) {
   constexpr float kSettleLags = 3.0F;
-  constexpr float kWoodShare = 0.025F;
   if (s.state != CycleState::entry || !w.cutting) {
     return w.cutting;
   }
@@ -323,6 +324,7 @@ void LoadLoop::start() {
       feed_.estimator().health().phase == identification::EstimatorPhase::tracking;
   out.current_gone = low_current_windows_ >= kGoneWindows;
   out.cutting_current = s.load_current_a > kSeenShare * setpoint;
+  out.faint_load = !(s.load_current_a > kWoodShare * setpoint);
   out.slow_causes = causes;
   out.window = w.number;
   out.cut_braking_m_s2 = machine_.braking_m_s2(config_);

@@ -132,13 +132,15 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
                        .knot_rpm_per_s_per_a = knot ? load_.drive_rpm_per_s_per_a : 0.0F,
                        .current_gone = load_.current_gone,
                        .cutting_current = load_.cutting_current,
+                       .faint_load = load_.faint_load,
                        .reaction = faults.worst(),
                        .drive_feedback_ok = !faults.is_latched(Fault::tachometer) &&
                                             !faults.is_latched(Fault::emergency_stop) &&
                                             !faults.is_latched(Fault::drive_not_ready),
                        .position_trusted = odometry_.trusted(),
                        .wood_from_m = pass_.wood_from_m,
-                       .air_from_m = pass_.air_from_m};
+                       .air_from_m = pass_.air_from_m,
+                       .plane_scanned = pass_.offset_known && pass_.log.length_m > 0.0F};
   const CycleState before = cycle_.state();
   const CycleOutputs out = cycle_.step(ci, config_, kDt);
   if (out.face_missing) {

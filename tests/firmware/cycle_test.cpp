@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <optional>
 #include <ostream>
@@ -420,6 +421,45 @@ TEST(CycleTable, APlaneThatEntersTheLogPartwayCrossesTheAirFasterAndEntersAtTheW
   out =
       step(c, with(blade_at(kWoodM + 0.16F, entry_rpm), [](auto& i) { i.estimator_ready = true; }));
   EXPECT_EQ(c.state(), S::cut);
+}
+
+// A scanned pass whose load is too faint for the entry's batch past its entry (a plane
+// near the bark): the feed doubles every 10 cm up to the approach feed, holds once the
+// load counts, and a loaded saw takes the entry feed at once. Without a scan, or before
+// the entry's length, the entry feed holds.
+TEST(CycleTable, AFaintSliverPastAScannedEntryStepsTheFeedUp) {
+  CarriageCycle c = reach(S::entry);
+  step(c, with(at(kEntryCamM, 80.0F), [](auto& i) { i.log_face = true; }));
+  const float entry = firmware::entry_rpm(kConfig);
+  const float cap = firmware::rpm_from_m_min(kConfig.approach_feed_m_min, kConfig.feed_per_rpm_m_s);
+  const auto blade_at = [&](float cut_m, bool scanned) {
+    CycleInputs in = at(kEntryCamM + 0.02F + cut_m, entry);
+    in.log_face = true;
+    in.faint_load = true;
+    in.plane_scanned = scanned;
+    in.cut_feed_rpm = kCutSpeedRpm;
+    return in;
+  };
+  CycleOutputs out = step(c, blade_at(0.10F, true));
+  EXPECT_FLOAT_EQ(out.target_rpm, entry) << "within the entry's length";
+  EXPECT_FALSE(out.sliver);
+  out = step(c, blade_at(0.20F, false));
+  EXPECT_FLOAT_EQ(out.target_rpm, entry) << "no scan: perhaps air";
+  out = step(c, blade_at(0.16F, true));
+  EXPECT_FLOAT_EQ(out.target_rpm, 2.0F * entry);
+  EXPECT_TRUE(out.sliver);
+  out = step(c, blade_at(0.20F, true));
+  EXPECT_FLOAT_EQ(out.target_rpm, 2.0F * entry) << "not 10 cm on";
+  out = step(c, blade_at(0.27F, true));
+  EXPECT_FLOAT_EQ(out.target_rpm, 4.0F * entry);
+  out = step(c, blade_at(0.38F, true));
+  EXPECT_FLOAT_EQ(out.target_rpm, std::min(8.0F * entry, cap));
+  out = step(c, with(blade_at(0.60F, true), [](auto& i) { i.faint_load = false; }));
+  EXPECT_FLOAT_EQ(out.target_rpm, std::min(8.0F * entry, cap)) << "held for the batch";
+  out = step(c, with(blade_at(0.61F, true), [](auto& i) { i.cutting_current = true; }));
+  EXPECT_FLOAT_EQ(out.target_rpm, entry) << "a loaded saw";
+  EXPECT_FALSE(out.sliver);
+  EXPECT_EQ(c.state(), S::entry);
 }
 
 // A plane that cuts the entry face: never in the air, the entry feed from the face on.

@@ -75,6 +75,22 @@ TEST(DriveControl, CapsTheEntryFeedAtEveryTick) {
   EXPECT_FLOAT_EQ(d.reference_rpm(), kLimits.entry_rpm);
 }
 
+// In the scanned air before an opening cut's wood, and on a faint sliver past a scanned
+// entry, the cycle plans the speed itself: the cap is off.
+TEST(DriveControl, LeavesTheEntryCapToTheCycleInTheAirAndOnASliver) {
+  for (const bool air : {true, false}) {
+    DriveControl d = drive();
+    engage_forward(d);
+    CycleOutputs out = forward(400.0F);
+    out.in_air = air;
+    out.sliver = !air;
+    for (int i = 0; i < 400; ++i) {
+      d.step(out, CycleState::entry, 100.0F, 5.0F, kConfig, kLimits);
+    }
+    EXPECT_FLOAT_EQ(d.reference_rpm(), 400.0F) << (air ? "air" : "sliver");
+  }
+}
+
 TEST(DriveControl, PrefiltersPlannedMovesOnly) {
   // The same step of reference, in a cut and in the approach: the prefilter lags the
   // approach's, so its PI sees a smaller error at first.

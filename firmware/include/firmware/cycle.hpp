@@ -73,11 +73,13 @@ struct CycleInputs {
                                        // armature amp, as identified (0: no knot, unknown)
   bool current_gone = false;           // the load current has fallen to no-load in the cut
   bool cutting_current = false;        // the saw is under load (for a take-over)
+  bool faint_load = false;             // too little load for the entry's batch to count
   Reaction reaction = Reaction::warn;  // the worst latched fault
   bool drive_feedback_ok = true;       // tachometer and drive trustworthy (else drive off)
   bool position_trusted = true;        // the odometry has met a cam since its last fault
   float wood_from_m = 0.0F;            // where this pass's plane enters the wood, past the face
   float air_from_m = 0.0F;             // where it leaves the wood before the tail (0: at it)
+  bool plane_scanned = false;          // the pass has its plane through a scanned log
 };
 
 struct CycleOutputs {
@@ -93,6 +95,7 @@ struct CycleOutputs {
   bool face_missing = false;     // the entry has gone too far without the log face
   bool entry_stalled = false;    // the entry has gone too far without a K_j estimate
   bool in_air = false;           // the entry's blade before an opening cut's scanned wood
+  bool sliver = false;           // past a scanned entry, its load still too faint
 };
 
 class CarriageCycle {
@@ -121,6 +124,7 @@ class CarriageCycle {
   void resolve_takeover(const CycleInputs& in, bool still, float standstill_rpm);
   void step_approach(const CycleInputs& in, const Config& c, CycleOutputs& out);
   void step_entry(const CycleInputs& in, const Config& c, CycleOutputs& out);
+  void step_sliver(const CycleInputs& in, const Config& c, CycleOutputs& out);
   void step_cut(const CycleInputs& in, const Config& c, CycleOutputs& out);
   void step_tail_stop(const CycleInputs& in, const Config& c, bool still, CycleOutputs& out);
   void step_return(const CycleInputs& in, const Config& c, bool still, CycleOutputs& out);
@@ -137,6 +141,8 @@ class CarriageCycle {
   float face_position_m_ = 0.0F;
   float entry_start_m_ = 0.0F;
   float entry_travel_m_ = 0.0F;
+  float sliver_rpm_ = 0.0F;        // an opening cut's sliver: its feed, stepped up
+  float sliver_step_at_m_ = 0.0F;  // and where it may step again
   bool ended_by_tail_ = false;
   bool tail_disagreement_ = false;
   bool reaching_cam_ = false;  // a return has found its cam and is stopping on it

@@ -107,9 +107,10 @@ inline float DriveControl::reference(const CycleOutputs& out, CycleState state,
   const float braking_m_s2 = control::max(c.braking_m_s2, out.braking_m_s2);
   const float brake = (out.braking ? braking_m_s2 : c.acceleration_m_s2) / k1;
   float reference = ramp_.step(target, accel, brake, drive_detail::kDt);
-  if (state == CycleState::entry && !out.in_air) {
+  if (state == CycleState::entry && !out.in_air && !out.sliver) {
     // The entry feed limit holds at every tick, not just on average; in the scanned air
-    // before an opening cut's wood the cycle's own plan brings it down to it in time.
+    // before an opening cut's wood the cycle's own plan brings it down to it in time, and
+    // past a scanned entry a sliver too faint to identify steps it up (cycle.cpp).
     reference = control::min(reference, limits.entry_rpm);
     ramp_.set(reference);
   }

@@ -80,6 +80,7 @@ struct LoadOutput {
   bool estimator_ready;
   bool current_gone;            // at no-load for a while in the cut: the tail cross-check
   bool cutting_current;         // the saw is loaded (for a take-over from the backup)
+  bool faint_load;              // too little for the entry's batch to count it as wood
   bool backing_off;             // the fast back-off has the feed
   std::uint32_t slow_causes;    // faults the 40 ms loop sees present
   std::uint32_t window;         // the window it answered
