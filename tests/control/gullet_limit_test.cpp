@@ -12,6 +12,11 @@ namespace {
 using control::Blade;
 using control::ScannedLog;
 
+// A log scanned for one diameter an end: its widths are its diameters.
+constexpr ScannedLog<double> round_log(double length_m, double entry_cm, double exit_cm) {
+  return {length_m, entry_cm, exit_cm, 0.0, 0.0};
+}
+
 // A 1 3/4 in pitch with a 16 mm gullet: 44.5 x 16 / 1.75 = 407 mm^2, at 35 m/s.
 constexpr Blade<double> kBlade{44.5, 407.0, 35.0, 0.6};
 
@@ -56,10 +61,10 @@ TEST(CutHeight, ChordOfARoundSection) {
 }
 
 TEST(CutHeight, TallestOverASpanIsAtItsThickerEnd) {
-  const ScannedLog<double> log{4.0, 40.0, 46.0};
+  const ScannedLog<double> log = round_log(4.0, 40.0, 46.0);
   // 1.4 m along: 40 + 6 x 0.35 = 42.1 cm.
   EXPECT_NEAR(control::tallest_cut_cm(log, 15.0, 1.0, 1.4), control::chord_cm(42.1, 15.0), 1e-12);
-  const ScannedLog<double> reversed{4.0, 46.0, 40.0};
+  const ScannedLog<double> reversed = round_log(4.0, 46.0, 40.0);
   EXPECT_NEAR(control::tallest_cut_cm(reversed, 15.0, 1.0, 1.4), control::chord_cm(44.5, 15.0),
               1e-12);
   // Past the ends the log is as at its ends.
@@ -68,24 +73,24 @@ TEST(CutHeight, TallestOverASpanIsAtItsThickerEnd) {
 }
 
 TEST(CutHeight, AnUnscannedLogHasNoHeight) {
-  EXPECT_EQ(control::tallest_cut_cm(ScannedLog<double>{0.0, 0.0, 0.0}, 5.0, 0.0, 1.0), 0.0);
+  EXPECT_EQ(control::tallest_cut_cm(round_log(0.0, 0.0, 0.0), 5.0, 0.0, 1.0), 0.0);
 }
 
 TEST(CutHeight, APlaneMustCutTheLogAtOneEndAtLeast) {
-  const ScannedLog<double> log{4.0, 40.0, 46.0};
+  const ScannedLog<double> log = round_log(4.0, 40.0, 46.0);
   EXPECT_TRUE(control::plane_in_log(log, 0.0));
   EXPECT_TRUE(control::plane_in_log(log, -19.9));
   EXPECT_TRUE(control::plane_in_log(log, 20.0));  // air at the entry end, wood at the exit
   EXPECT_TRUE(control::plane_in_log(log, -22.9));
   EXPECT_FALSE(control::plane_in_log(log, 23.0));  // misses the log
-  const ScannedLog<double> reversed{4.0, 46.0, 40.0};
+  const ScannedLog<double> reversed = round_log(4.0, 46.0, 40.0);
   EXPECT_TRUE(control::plane_in_log(reversed, 21.0));  // leaves the wood before the exit
   EXPECT_FALSE(control::plane_in_log(reversed, -23.0));
   EXPECT_FALSE(control::plane_in_log(log, std::numeric_limits<double>::quiet_NaN()));
 }
 
 TEST(CutHeight, APlaneOutsideTheEntryEndEntersTheWoodWhereTheConeReachesIt) {
-  const ScannedLog<double> log{4.0, 40.0, 46.0};
+  const ScannedLog<double> log = round_log(4.0, 40.0, 46.0);
   EXPECT_EQ(control::wood_from_m(log, 19.9), 0.0);
   EXPECT_NEAR(control::wood_from_m(log, 21.0), 4.0 * 1.0 / 3.0, 1e-12);
   EXPECT_NEAR(control::wood_from_m(log, -22.0), 4.0 * 2.0 / 3.0, 1e-12);
@@ -93,13 +98,13 @@ TEST(CutHeight, APlaneOutsideTheEntryEndEntersTheWoodWhereTheConeReachesIt) {
   EXPECT_NEAR(control::chord_cm(control::scanned_diameter_cm(log, 4.0 / 3.0), 21.0), 0.0, 1e-5);
   EXPECT_GT(control::chord_cm(control::scanned_diameter_cm(log, 1.4), 21.0), 0.0);
   EXPECT_EQ(control::wood_from_m(log, 23.0), 0.0);
-  EXPECT_EQ(control::wood_from_m(ScannedLog<double>{0.0, 0.0, 0.0}, 5.0), 0.0);
+  EXPECT_EQ(control::wood_from_m(round_log(0.0, 0.0, 0.0), 5.0), 0.0);
 }
 
 // A log narrower at its exit end: a plane outside that end's bark leaves the wood where
 // the cone's radius falls to it, and enters it at the face.
 TEST(CutHeight, APlaneOutsideTheExitEndLeavesTheWoodWhereTheConeFallsToIt) {
-  const ScannedLog<double> log{4.0, 46.0, 40.0};
+  const ScannedLog<double> log = round_log(4.0, 46.0, 40.0);
   EXPECT_EQ(control::air_from_m(log, 19.9), 0.0);  // cuts the exit end
   EXPECT_NEAR(control::air_from_m(log, 21.0), 4.0 * 2.0 / 3.0, 1e-12);
   EXPECT_NEAR(control::air_from_m(log, -22.0), 4.0 * 1.0 / 3.0, 1e-12);
@@ -108,8 +113,8 @@ TEST(CutHeight, APlaneOutsideTheExitEndLeavesTheWoodWhereTheConeFallsToIt) {
   EXPECT_NEAR(control::chord_cm(control::scanned_diameter_cm(log, 8.0 / 3.0), 21.0), 0.0, 1e-5);
   EXPECT_GT(control::chord_cm(control::scanned_diameter_cm(log, 2.6), 21.0), 0.0);
   EXPECT_EQ(control::air_from_m(log, 23.0), 0.0);  // misses the log
-  EXPECT_EQ(control::air_from_m(ScannedLog<double>{4.0, 40.0, 46.0}, 21.0), 0.0);
-  EXPECT_EQ(control::air_from_m(ScannedLog<double>{0.0, 0.0, 0.0}, 5.0), 0.0);
+  EXPECT_EQ(control::air_from_m(round_log(4.0, 40.0, 46.0), 21.0), 0.0);
+  EXPECT_EQ(control::air_from_m(round_log(0.0, 0.0, 0.0), 5.0), 0.0);
 }
 
 // An oval log, taller than wide: its widths place the planes, its largest diameters give
@@ -126,7 +131,7 @@ TEST(CutHeight, AnOvalLogsWidthsPlaceThePlanesAndItsHeightsTheChord) {
   EXPECT_FALSE(control::plane_in_log(oval, 21.0));  // inside the 46 cm, outside the 42
   // Outside the entry end's 18 cm half-width: the wood from where the width reaches it.
   EXPECT_NEAR(control::wood_from_m(oval, 19.0), 4.0 / 3.0, 1e-12);
-  EXPECT_EQ(control::wood_from_m(ScannedLog<double>{4.0, 40.0, 46.0}, 19.0), 0.0);
+  EXPECT_EQ(control::wood_from_m(round_log(4.0, 40.0, 46.0), 19.0), 0.0);
   const ScannedLog<double> reversed{4.0, 46.0, 40.0, 42.0, 36.0};
   EXPECT_NEAR(control::air_from_m(reversed, 19.0), 8.0 / 3.0, 1e-12);
 }

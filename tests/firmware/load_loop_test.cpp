@@ -119,7 +119,7 @@ TEST(FeedControl, TheGulletLimitBoundsTheCutsFeed) {
   auto t = tuner();
   TickWindow w = window(CycleState::cut, 200.0F);
   w.cut_position_m = 1.0F;
-  w.pass.log = {3.0F, 26.0F, 26.0F};  // a cylinder: 26 cm through the pith all along
+  w.pass.log = {3.0F, 26.0F, 26.0F, 0.0F, 0.0F};  // a cylinder: 26 cm through the pith
   w.pass.offset_known = true;
   const float bound = gullet_bound_rpm(kConfig, 26.0F);  // 48.3 m/min, 821 rpm
   float rpm = 200.0F;
@@ -155,7 +155,7 @@ TEST(FeedControl, TheGulletBoundLooksAheadOfTheBlade) {
   FeedControl f;
   auto t = tuner();
   TickWindow w = window(CycleState::cut, 300.0F);
-  w.pass.log = {2.0F, 20.0F, 40.0F};  // 1 cm of diameter every 10 cm
+  w.pass.log = {2.0F, 20.0F, 40.0F, 0.0F, 0.0F};  // 1 cm of diameter every 10 cm
   w.pass.offset_known = true;
   w.cut_position_m = 1.0F;
   f.step(w, {CycleState::cut, CycleState::entry, 5.0F, 300.0F, kSetpoint, kLagS, false, 300.0F},

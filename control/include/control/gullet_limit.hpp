@@ -47,8 +47,8 @@ struct ScannedLog {
   // The widths across the setworks' travel, along which the planes' offsets run: an oval
   // stem is narrower that way than its largest diameter where it lies taller than wide.
   // 0: as the diameter (a round log, or a scanner that gives one diameter an end).
-  Scalar entry_width_cm = Scalar{0};
-  Scalar exit_width_cm = Scalar{0};
+  Scalar entry_width_cm;
+  Scalar exit_width_cm;
 };
 
 // The chord a plane `offset_cm` from the axis cuts through an oval section `width_cm`
