@@ -19,6 +19,11 @@ constexpr float kSeenShare = 0.25F;
 constexpr std::uint32_t kGoneWindows = 3;
 // The entry's batch counts the wood from this share of the setpoint (excited_in_wood).
 constexpr float kWoodShare = 0.025F;
+
+// Whether the saw shows the wood to the entry's batch; a NaN reading does not.
+constexpr bool shows_wood(float load_a, float setpoint_a) {
+  return load_a > kWoodShare * setpoint_a;
+}
 // A true-RMS converter filters the square of the current: its reading reaches 90 % of a
 // step when 1 - e^(-t/tau) = 0.81, at t90 = 1.66 tau (docs/plant.md).
 constexpr float kT90PerTimeConstant = 1.66F;
@@ -206,7 +211,7 @@ control::OutputLimits<float> FeedControl::cut_limits(const Config& c) const {
   // starts again, and the wood, when it comes, settles before its rows count. Once in,
   // a reading that falls is the supervisor's (a rejected window), not air.
   const bool identified = estimator_.health().phase == identification::EstimatorPhase::tracking;
-  if (settled && !identified && !(s.load_current_a > kWoodShare * s.setpoint_a)) {
+  if (settled && !identified && !shows_wood(s.load_current_a, s.setpoint_a)) {
     entry_windows_in_wood_ = 0;
     return false;
   }
@@ -324,7 +329,7 @@ void LoadLoop::start() {
       feed_.estimator().health().phase == identification::EstimatorPhase::tracking;
   out.current_gone = low_current_windows_ >= kGoneWindows;
   out.cutting_current = s.load_current_a > kSeenShare * setpoint;
-  out.faint_load = !(s.load_current_a > kWoodShare * setpoint);
+  out.faint_load = !shows_wood(s.load_current_a, setpoint);
   out.slow_causes = causes;
   out.window = w.number;
   out.cut_braking_m_s2 = machine_.braking_m_s2(config_);

@@ -140,7 +140,7 @@ void SpeedLoop::start(std::uint32_t boot_faults) {
                        .position_trusted = odometry_.trusted(),
                        .wood_from_m = pass_.wood_from_m,
                        .air_from_m = pass_.air_from_m,
-                       .plane_scanned = pass_.offset_known && pass_.log.length_m > 0.0F};
+                       .plane_scanned = plane_scanned(pass_)};
   const CycleState before = cycle_.state();
   const CycleOutputs out = cycle_.step(ci, config_, kDt);
   if (out.face_missing) {

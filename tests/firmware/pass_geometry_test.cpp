@@ -99,6 +99,19 @@ TEST(PassGeometry, EachPassKnowsWhereItsPlaneLeavesTheWood) {
 }
 
 // An oval log's widths come with its diameters, and the planes are placed on them.
+// The scan speaks for the pass only with a plane through a scanned log.
+TEST(PassGeometry, APlaneIsScannedOnlyThroughAScannedLog) {
+  PassGeometry g{};
+  firmware::adopt(g, CycleCommand::start, plane(5.0F));
+  EXPECT_FALSE(firmware::plane_scanned(g)) << "no log scanned";
+  firmware::adopt(g, CycleCommand::log_loaded, kLog);
+  EXPECT_FALSE(firmware::plane_scanned(g)) << "no plane yet";
+  firmware::adopt(g, CycleCommand::start, plane(5.0F));
+  EXPECT_TRUE(firmware::plane_scanned(g));
+  firmware::adopt(g, CycleCommand::next_board, kNone);
+  EXPECT_FALSE(firmware::plane_scanned(g));
+}
+
 TEST(PassGeometry, AnOvalLogsWidthsPlaceItsPlanes) {
   PassGeometry g{};
   firmware::adopt(g, CycleCommand::log_loaded,

@@ -29,6 +29,12 @@ struct PassGeometry {
   float air_from_m;   // where it leaves the wood before the exit end: 0 at the exit end
 };
 
+// Whether the pass has its plane through a scanned log: what the scan says of the wood
+// along it then holds.
+constexpr bool plane_scanned(const PassGeometry& g) {
+  return g.offset_known && g.log.length_m > 0.0F;
+}
+
 // Whether the numbers can be taken: a plane must cut the scanned log at one end at least;
 // it may enter the wood partway along, or leave it.
 constexpr bool admits(const PassGeometry& g, CycleCommand c, const CycleArguments& a) {
