@@ -41,7 +41,8 @@ float measured_lag_s(const LoadSample& s, const Config& c) {
 
 // The gullet limit (control/gullet_limit.hpp) as a speed, over the tallest cut from the
 // blade to where it is two windows on at the feed limit: this window's bound and the
-// speed loop's answer to it. The scanned log is a cone, so the height changes smoothly
+// speed loop's answer to it, on the largest log within the scanner's accuracy. The scanned
+// log is a cone, so the height changes smoothly
 // and slowly (1 % over that distance on a steep taper), and the feed follows a falling
 // limit far inside its fall rate. 0: no limit, the pass's height not being known.
 float gullet_rpm(const TickWindow& w, const Config& c) {
@@ -51,7 +52,8 @@ float gullet_rpm(const TickWindow& w, const Config& c) {
   }
   const float ahead_m = c.max_cut_feed_m_min / 60.0F * 2.0F * kDt;
   const float height_cm =
-      control::tallest_cut_cm(g.log, g.offset_cm, w.cut_position_m, w.cut_position_m + ahead_m);
+      control::tallest_cut_cm(control::largest_within(g.log, c.scan_tolerance_cm), g.offset_cm,
+                              w.cut_position_m, w.cut_position_m + ahead_m);
   const control::Blade<float> blade{c.blade_pitch_mm, c.gullet_area_mm2, c.blade_speed_m_s,
                                     c.gullet_fill};
   // The carriage runs up to 1 % over its reference where a knot's drag lets go, and the

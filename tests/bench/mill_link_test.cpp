@@ -1,5 +1,6 @@
 // The lines the bench sends as a mill would (bench/mill_link.hpp): the scan only where the
-// mill would have one, with an oval stem's widths across the planes.
+// mill would have one, with an oval stem's widths across the planes, as its scanner reads
+// them, and the scanner's accuracy.
 #include "bench/mill_link.hpp"
 
 #include <gtest/gtest.h>
@@ -34,6 +35,19 @@ TEST(MillLink, APassOutsideOneEndsBarkSendsTheScan) {
 TEST(MillLink, AnOvalStemsScanCarriesItsWidths) {
   EXPECT_EQ(bench::loaded_line(log_of(30.0, 40.0, 1.1, 16.0)), "LOADED 4 33 44 30 40");
   EXPECT_EQ(bench::pass_line("NEXT", -5.4), "NEXT -5.4");
+}
+
+// The scan comes as the scanner reads it, and the firmware learns the scanner's stated
+// accuracy with it, not its errors; without a scan nothing of the scanner is sent.
+TEST(MillLink, TheScanIsTheScannersAndItsAccuracyGoesWithIt) {
+  plant_sim::Scenario s = log_of(30.0, 40.0, 1.0, 16.0);
+  EXPECT_EQ(bench::scanner_settings(s), (std::vector<std::string>{"SET scan_tolerance_cm 0"}));
+  s.sensors.scan_accuracy_cm = 0.5;
+  s.sensors.seed = 1;
+  EXPECT_NE(bench::loaded_line(s), "LOADED 4 30 40");
+  EXPECT_EQ(bench::loaded_line(s).rfind("LOADED 4 ", 0), 0U);
+  EXPECT_EQ(bench::scanner_settings(s), (std::vector<std::string>{"SET scan_tolerance_cm 0.5"}));
+  EXPECT_TRUE(bench::scanner_settings(log_of(30.0, 40.0, 1.0, 10.0)).empty());
 }
 
 }  // namespace

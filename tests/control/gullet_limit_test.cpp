@@ -72,6 +72,32 @@ TEST(CutHeight, TallestOverASpanIsAtItsThickerEnd) {
   EXPECT_NEAR(control::tallest_cut_cm(log, 0.0, -1.0, -0.5), 40.0, 1e-12);
 }
 
+TEST(CutHeight, TheLargestLogWithinTheScannersAccuracy) {
+  const ScannedLog<double> oval{4.0, 44.0, 50.0, 40.0, 46.0};
+  const ScannedLog<double> grown = control::largest_within(oval, 0.5);
+  EXPECT_EQ(grown.length_m, 4.0);
+  EXPECT_EQ(grown.entry_diameter_cm, 44.5);
+  EXPECT_EQ(grown.exit_diameter_cm, 50.5);
+  EXPECT_EQ(grown.entry_width_cm, 40.5);
+  EXPECT_EQ(grown.exit_width_cm, 46.5);
+  // A width not given stays so: it follows its grown diameter.
+  const ScannedLog<double> round = control::largest_within(round_log(4.0, 40.0, 46.0), 0.5);
+  EXPECT_EQ(round.entry_width_cm, 0.0);
+  EXPECT_EQ(control::entry_width_cm(round), 40.5);
+  // Every plane cuts it taller, where the scan had wood and where it had none.
+  for (const double s : {0.0, 10.0, 19.9, 20.1, 23.0}) {
+    EXPECT_GT(control::tallest_cut_cm(grown, s, 0.0, 4.0),
+              control::tallest_cut_cm(oval, s, 0.0, 4.0))
+        << s;
+  }
+  // No accuracy, or a nonsense one, leaves the scan as it is.
+  for (const double t : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    const ScannedLog<double> same = control::largest_within(oval, t);
+    EXPECT_EQ(same.entry_diameter_cm, 44.0) << t;
+    EXPECT_EQ(same.exit_width_cm, 46.0) << t;
+  }
+}
+
 TEST(CutHeight, AnUnscannedLogHasNoHeight) {
   EXPECT_EQ(control::tallest_cut_cm(round_log(0.0, 0.0, 0.0), 5.0, 0.0, 1.0), 0.0);
 }

@@ -121,7 +121,8 @@ TEST(FeedControl, TheGulletLimitBoundsTheCutsFeed) {
   w.cut_position_m = 1.0F;
   w.pass.log = {3.0F, 26.0F, 26.0F, 0.0F, 0.0F};  // a cylinder: 26 cm through the pith
   w.pass.offset_known = true;
-  const float bound = gullet_bound_rpm(kConfig, 26.0F);  // 48.3 m/min, 821 rpm
+  // On the largest log within the scanner's accuracy: 26.5 cm, 47.4 m/min, 806 rpm.
+  const float bound = gullet_bound_rpm(kConfig, 26.0F + kConfig.scan_tolerance_cm);
   float rpm = 200.0F;
   float last_step = 1e9F;
   for (int i = 0; i < 100; ++i) {
@@ -160,10 +161,37 @@ TEST(FeedControl, TheGulletBoundLooksAheadOfTheBlade) {
   w.cut_position_m = 1.0F;
   f.step(w, {CycleState::cut, CycleState::entry, 5.0F, 300.0F, kSetpoint, kLagS, false, 300.0F},
          kConfig, t);
-  // Two windows at 80 m/min ahead, 0.107 m: the diameter there is 31.07 cm.
+  // Two windows at 80 m/min ahead, 0.107 m: the diameter there is 31.07 cm, and the
+  // scanner's accuracy over it.
   const float ahead_m = kConfig.max_cut_feed_m_min / 60.0F * 0.08F;
-  EXPECT_NEAR(f.gullet_limit_rpm(), gullet_bound_rpm(kConfig, 30.0F + 10.0F * ahead_m),
+  EXPECT_NEAR(f.gullet_limit_rpm(),
+              gullet_bound_rpm(kConfig, 30.0F + 10.0F * ahead_m + kConfig.scan_tolerance_cm),
               1e-3F * f.gullet_limit_rpm());
+}
+
+// The scanner's accuracy is the operator's: an exact scanner (0) bounds the feed on the
+// scan itself, a coarser one on a log that much larger, slower by the height's ratio.
+TEST(FeedControl, TheGulletBoundAllowsForTheScannersAccuracy) {
+  const auto bound_at = [](float tolerance_cm) {
+    FeedControl f;
+    auto t = tuner();
+    Config c = kConfig;
+    c.scan_tolerance_cm = tolerance_cm;
+    TickWindow w = window(CycleState::cut, 300.0F);
+    w.pass.log = {3.0F, 26.0F, 26.0F, 0.0F, 0.0F};
+    w.pass.offset_known = true;
+    w.pass.offset_cm = 5.0F;
+    w.cut_position_m = 1.0F;
+    f.step(w, {CycleState::cut, CycleState::entry, 5.0F, 300.0F, kSetpoint, kLagS, false, 300.0F},
+           c, t);
+    return f.gullet_limit_rpm();
+  };
+  // 5 cm off the pith: chords of 24.0 cm on the scan and 25.1 cm on the log 1 cm larger.
+  EXPECT_NEAR(bound_at(0.0F), gullet_bound_rpm(kConfig, control::chord_cm(26.0F, 5.0F)),
+              1e-3F * bound_at(0.0F));
+  EXPECT_NEAR(bound_at(1.0F), gullet_bound_rpm(kConfig, control::chord_cm(27.0F, 5.0F)),
+              1e-3F * bound_at(1.0F));
+  EXPECT_LT(bound_at(1.0F), bound_at(0.0F));
 }
 
 // The cut's first rise, on a measure that shows the load three windows late: through a

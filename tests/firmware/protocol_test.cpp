@@ -196,10 +196,11 @@ TEST_F(Protocol, TheScannedLogAndThePlaneSetTheGulletLimit) {
   EXPECT_EQ(gullet(), "none");
   EXPECT_EQ(sim_.command("START -15"), "OK");
   sim_.run_for_ms(200);
-  // Before the face the tallest cut ahead is the entry end's chord, 2 sqrt(20^2 - 15^2) =
-  // 26.46 cm: a 0.923 mm bite fills 0.6 of 407 mm^2, and 35 m/s over a 44.5 mm pitch
-  // makes that 0.726 m/s, held 2 % under for the speed loop.
-  EXPECT_EQ(gullet(), "42.7");
+  // Before the face the tallest cut ahead is the entry end's chord on a log the scanner's
+  // 5 mm larger, 2 sqrt(20.25^2 - 15^2) = 27.21 cm: a 0.898 mm bite fills 0.6 of
+  // 407 mm^2, and 35 m/s over a 44.5 mm pitch makes that 0.706 m/s, held 2 % under for
+  // the speed loop.
+  EXPECT_EQ(gullet(), "41.5");
   EXPECT_EQ(sim_.command("STOP"), "OK");
   sim_.run_until([&] { return sim_.state() == CycleState::stopped; }, 3.0);
   EXPECT_EQ(sim_.command("HOME"), "OK");
@@ -223,10 +224,10 @@ TEST_F(Protocol, AnOvalLogsWidthsPlaceThePlanes) {
   EXPECT_EQ(sim_.command("START 21.5"), "ERR 3 plane outside the scanned log");  // 42 cm wide
   EXPECT_EQ(sim_.command("START -15"), "OK");
   sim_.run_for_ms(200);
-  // The entry end's chord is 40 sqrt(1 - (30 / 36)^2) = 22.11 cm, not the round 26.46: a
-  // 1.104 mm bite, 0.869 m/s, held 2 % under.
+  // The entry end's chord on the log 5 mm larger is 40.5 sqrt(1 - (30 / 36.5)^2) =
+  // 23.07 cm, not the round 27.21: a 1.059 mm bite, 0.833 m/s, held 2 % under.
   const std::string status = sim_.command("STATUS");
-  EXPECT_NE(status.find(" gullet_m_min=51.1"), std::string::npos) << status;
+  EXPECT_NE(status.find(" gullet_m_min=49.0"), std::string::npos) << status;
 }
 
 TEST_F(Protocol, BadInputGetsAnErrorAndChangesNothing) {

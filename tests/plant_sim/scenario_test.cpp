@@ -126,6 +126,8 @@ const Mutation kMutations[] = {
     {"sensors.seed", [](J& j) { j["sensors"]["seed"] = -1; }},
     {"sensors.seed", [](J& j) { j["sensors"]["seed"] = 1.5; }},
     {"sensors.seed", [](J& j) { j["sensors"].erase("seed"); }},
+    {"sensors.scan_accuracy_cm", [](J& j) { j["sensors"]["scan_accuracy_cm"] = -0.1; }},
+    {"sensors.scan_accuracy_cm", [](J& j) { j["sensors"]["scan_accuracy_cm"] = 3.5; }},
     {"expected_faults", [](J& j) { j["expected_faults"] = "saw_jam"; }},
     {"expected_faults[1]",
      [](J& j) {
@@ -223,6 +225,9 @@ TEST(ScenarioLoader, OptionalFieldsAreOptionalAndProfilesLoad) {
   ASSERT_EQ(load.scenario->log.hardness_profile.size(), 3U);
   EXPECT_DOUBLE_EQ(load.scenario->log.hardness_profile[1].factor, 1.3);
   EXPECT_TRUE(load.scenario->expected_faults.empty());
+  EXPECT_EQ(load.scenario->sensors.scan_accuracy_cm, 0.0);  // an exact scanner
+  j["sensors"]["scan_accuracy_cm"] = 0.5;
+  EXPECT_EQ(plant_sim::parse_scenario(j.dump()).scenario->sensors.scan_accuracy_cm, 0.5);
   j["expected_faults"] = {"saw_jam"};
   const auto provoking = plant_sim::parse_scenario(j.dump());
   ASSERT_TRUE(provoking.scenario) << provoking.error;

@@ -93,6 +93,20 @@ constexpr Scalar scanned_chord_cm(const ScannedLog<Scalar>& log, Scalar x_m, Sca
   return section_chord_cm(scanned_diameter_cm(log, x_m), scanned_width_cm(log, x_m), offset_cm);
 }
 
+// The largest log a scan allows when each of its readings may be `tolerance_cm` under
+// the stem: every diameter and width that much larger (a width not given follows its
+// diameter). A taller, wider cone cuts a taller chord in every plane, so a gullet limit
+// on it holds for any log within the scanner's accuracy.
+template <Real Scalar>
+constexpr ScannedLog<Scalar> largest_within(const ScannedLog<Scalar>& log, Scalar tolerance_cm) {
+  const Scalar t = is_finite(tolerance_cm) && tolerance_cm > Scalar{0} ? tolerance_cm : Scalar{0};
+  const auto grown = [t](Scalar width_cm) {
+    return width_cm > Scalar{0} ? width_cm + t : width_cm;
+  };
+  return {log.length_m, log.entry_diameter_cm + t, log.exit_diameter_cm + t,
+          grown(log.entry_width_cm), grown(log.exit_width_cm)};
+}
+
 // The tallest cut of the plane `offset_cm` from the axis over [from_m, to_m] of the log:
 // the chord grows with the diameter and the width, which are linear along the log and
 // taper the same way on a stem, so the tallest is at one end of the span. Zero when the

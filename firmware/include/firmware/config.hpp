@@ -128,6 +128,10 @@ struct Config {
   float gullet_area_mm2 = 407.0F;
   float blade_speed_m_s = 35.0F;  // at the saw motor's rated load
   float gullet_fill = 0.6F;
+  // The log scanner's accuracy per diameter (its datasheet's): the gullet limit takes
+  // the tallest cut a scan that far under the log allows. A two-axis scanner's ellipse
+  // through its shadows errs by several millimetres on a real stem (docs/firmware.md).
+  float scan_tolerance_cm = 0.5F;
 };
 
 enum class ConfigError : std::uint8_t {

@@ -228,6 +228,7 @@ inline constexpr ParameterInfo kParameters[] = {
     {"gullet_area_mm2", "mm2", field(&Config::gullet_area_mm2), 20.0F, 3000.0F, Takes::effect_now},
     {"blade_speed_m_s", "m/s", field(&Config::blade_speed_m_s), 5.0F, 80.0F, Takes::effect_now},
     {"gullet_fill", "-", field(&Config::gullet_fill), 0.0F, 0.9F, Takes::effect_now},
+    {"scan_tolerance_cm", "cm", field(&Config::scan_tolerance_cm), 0.0F, 3.0F, Takes::effect_now},
 };
 
 inline constexpr std::size_t kParameterCount = sizeof(kParameters) / sizeof(kParameters[0]);

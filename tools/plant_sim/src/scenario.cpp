@@ -100,6 +100,7 @@ void sensor_errors(const json& j, SensorSpec& s) {
   s.current_offset_a = optional_number(j, "sensors", "current_offset_a", 0.0, -5.0, 5.0);
   s.tach_gain_error = optional_number(j, "sensors", "tach_gain_error", 0.0, -0.2, 0.2);
   s.tach_noise_rpm = optional_number(j, "sensors", "tach_noise_rpm", 0.0, 0.0, 50.0);
+  s.scan_accuracy_cm = optional_number(j, "sensors", "scan_accuracy_cm", 0.0, 0.0, 3.0);
 }
 
 // The saw: its four required keys, the motor's optional ones and the blade.
@@ -149,7 +150,7 @@ Scenario parse(const json& root) {
   reject_unknown_keys(
       sensors, "sensors",
       {"current_noise_a", "seed", "current_transducer", "current_t90_s", "current_gain_error",
-       "current_offset_a", "tach_gain_error", "tach_noise_rpm"});
+       "current_offset_a", "tach_gain_error", "tach_noise_rpm", "scan_accuracy_cm"});
   sensor_errors(sensors, s.sensors);
   if (root.contains("machine")) {
     const json& machine = object_at(root, "", "machine");

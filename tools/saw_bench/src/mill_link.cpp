@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "plant_sim/log_scan.hpp"
 #include "plant_sim/stem.hpp"
 
 namespace bench {
@@ -38,16 +39,21 @@ std::string loaded_line(const plant_sim::Scenario& s) {
   if (!s.saw.blade && !has_partial_pass(s.log)) {
     return "LOADED";
   }
-  const plant_sim::LogSpec& log = s.log;
-  const double largest = std::max(1.0, log.ovality);
-  std::string line = "LOADED " + link_number(log.length_m) + " " +
-                     link_number(largest * log.entry_diameter_cm) + " " +
-                     link_number(largest * log.exit_diameter_cm);
-  // Taller than wide, the stem's widths across the planes are its diameters.
-  if (log.ovality > 1.0) {
-    line += " " + link_number(log.entry_diameter_cm) + " " + link_number(log.exit_diameter_cm);
+  const plant_sim::LogScan scan = plant_sim::scan_log(s.log, s.sensors);
+  std::string line = "LOADED " + link_number(scan.length_m) + " " +
+                     link_number(scan.entry_diameter_cm) + " " + link_number(scan.exit_diameter_cm);
+  // Taller than wide, the widths across the planes are not the largest diameters.
+  if (s.log.ovality > 1.0) {
+    line += " " + link_number(scan.entry_width_cm) + " " + link_number(scan.exit_width_cm);
   }
   return line;
+}
+
+std::vector<std::string> scanner_settings(const plant_sim::Scenario& s) {
+  if (loaded_line(s) == "LOADED") {
+    return {};
+  }
+  return {"SET scan_tolerance_cm " + link_number(s.sensors.scan_accuracy_cm)};
 }
 
 std::string pass_line(const std::string& command, double offset_cm) {

@@ -123,6 +123,9 @@ plant_sim::Scenario random_log(std::uint64_t seed, int index, const plant_sim::S
   }
   s.sensors.current_noise_a = rng.uniform(ranges.noise_a);
   s.sensors.seed = rng.next() >> 1U;
+  if (ranges.whole_logs) {
+    s.sensors.scan_accuracy_cm = ranges.whole_log_ranges.scan_accuracy_cm;
+  }
   s.description = std::string(small_end_first ? "small" : "large") + " end first";
   // Last, from a stream of its own: the log is the same with and without the spread.
   if (machine.spread == Spread::mill) {

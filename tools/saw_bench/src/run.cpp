@@ -244,6 +244,8 @@ bool set_up(rig::VirtualSaw& saw, const plant_sim::Scenario& scenario, Controlle
                                     link_number(scenario.saw.current_limit_a)};
   const auto blade = blade_settings(scenario);
   setup.insert(setup.end(), blade.begin(), blade.end());
+  const auto scanner = scanner_settings(scenario);
+  setup.insert(setup.end(), scanner.begin(), scanner.end());
   // The constant feed depends on the limits the settings leave: it is set after them.
   if (controller != Controller::constant_feed) {
     const auto own = controller_setup(controller, scenario, 0.0);

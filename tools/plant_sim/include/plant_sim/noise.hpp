@@ -15,6 +15,7 @@ enum class NoiseChannel : std::uint64_t {
   tachometer = 3,
   phase_current = 4,
   phase_voltage = 5,
+  log_scan = 6,
 };
 
 // splitmix64: a bijective mix with good avalanche, enough for test noise.

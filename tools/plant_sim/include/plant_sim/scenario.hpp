@@ -134,6 +134,9 @@ struct SensorSpec {
   double current_offset_a = 0.0;
   double tach_gain_error = 0.0;  // fraction of reading
   double tach_noise_rpm = 0.0;   // white, at the ADC
+  // The log scanner's stated accuracy per diameter or width, at two standard deviations
+  // (log_scan.hpp); 0: it reads the stem exactly.
+  double scan_accuracy_cm = 0.0;
 };
 
 struct Scenario {

@@ -27,9 +27,14 @@ bool has_partial_pass(const plant_sim::LogSpec& log);
 
 // "LOADED length entry exit", the diameters the scanner's largest at each end (an oval
 // stem's height where it is taller than wide), and then for such a stem its widths across
-// the planes at each end; plain "LOADED" on a saw without a blade sawing a log whose every
-// pass cuts both ends.
+// the planes at each end, as the scanner reads them (plant_sim/log_scan.hpp); plain "LOADED" on a
+// saw without a blade sawing a log whose every pass cuts both ends.
 std::string loaded_line(const plant_sim::Scenario& s);
+
+// The scanner's stated accuracy, where the mill sends a scan: the firmware takes the
+// gullets' bound on the tallest cut that accuracy allows. Its datasheet's, as the blade's
+// numbers are the blade's; the errors in the scan itself stay in the plant.
+std::vector<std::string> scanner_settings(const plant_sim::Scenario& s);
 
 // "START offset" or "NEXT offset": the command and the plane's distance from the pith.
 std::string pass_line(const std::string& command, double offset_cm);

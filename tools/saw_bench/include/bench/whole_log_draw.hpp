@@ -37,6 +37,8 @@ struct WholeLogRanges {
   double kerf_cm[2] = {0.3, 0.45};
   double last_inside_cm = 3.0;  // no plane nearer the bark on the far side than this
   int passes_max = 10;
+  // The scanner a mill that saws in passes plans them from (plant_sim/log_scan.hpp).
+  double scan_accuracy_cm = 0.5;
 };
 
 // Draws the whole log's keys into `log` from a stream of its own (stream_seed), and takes
