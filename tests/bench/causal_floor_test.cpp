@@ -1,10 +1,17 @@
 // The causal floor on hand-made logs, on the in-model (first-order) saw where its peak
-// can be worked out on paper, and the drive's ability from its parameters.
+// can be worked out on paper, and the drive's ability from its parameters; and the
+// preview floor: the plan a remembered knot gives (its depth, its window, the braking
+// before it), and the floor under it, where a knot remembered in its place is cut at the
+// limit and one that is not there costs time.
 #include "bench/causal_floor.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
+
+#include "bench/preview_floor.hpp"
 
 namespace {
 
@@ -114,6 +121,73 @@ TEST(DriveAbility, TheCurrentLimitsTorqueOnTheWholeInertia) {
   EXPECT_LT(cutting.acceleration_m_s2, a.acceleration_m_s2);
   EXPECT_GT(cutting.braking_m_s2, a.braking_m_s2);
   EXPECT_DOUBLE_EQ(a.torque_lag_s, drive.converter.current_loop_lag_s);
+}
+
+// The preview floor (preview_floor.hpp) on the same saw: a 4 m log of 30 cm.
+constexpr double kDiameterCm = 30.0;
+
+plant_sim::LogProfile log_with(std::vector<plant_sim::Knot> knots) {
+  plant_sim::LogSpec spec = uniform_log(4.0, kDiameterCm);
+  spec.knots = std::move(knots);
+  return {spec, kKappa};
+}
+
+// The feed the limit allows in this log's clear wood made `excess` harder.
+double speed_at(double excess) {
+  return kFeedPerRpmMS * kLimitA / (kKappa * kDiameterCm * (1.0 + excess));
+}
+
+TEST(PreviewFloor, NothingRememberedBoundsNothing) {
+  const auto c = bench::remembered_ceiling(log_with({}), log_with({}), kLimits, {0.1, 1.0}, 3.0);
+  for (const double x : {0.0, 1.0, 3.99}) {
+    EXPECT_TRUE(std::isinf(c.at(x))) << x;
+  }
+  EXPECT_TRUE(std::isinf(c.at(-0.1)));
+  EXPECT_TRUE(std::isinf(c.at(5.0)));
+}
+
+TEST(PreviewFloor, ARememberedKnotsPlanIsItsDepthItsWindowAndTheBrakingBefore) {
+  const plant_sim::LogProfile knotted = log_with({{2.0, 0.1, 1.8}});
+  const auto exact = bench::remembered_ceiling(log_with({}), knotted, kLimits, {0.0, 1.0}, 3.0);
+  EXPECT_NEAR(exact.at(2.05), speed_at(0.8), 1e-9);
+  EXPECT_TRUE(std::isinf(exact.at(2.2)));  // past the knot the feed is free again
+  // Before it, the speed the carriage can brake from at 3 m/s^2 in time, to the plan's
+  // millimetre (at 0.82 m/s, 4 mm/s).
+  const double v = speed_at(0.8);
+  EXPECT_NEAR(exact.at(1.9), std::sqrt(v * v + 2.0 * 3.0 * 0.1), 5e-3);
+  // A 5 cm window holds the knot's feed 5 cm either side of it.
+  const auto wide = bench::remembered_ceiling(log_with({}), knotted, kLimits, {0.05, 1.0}, 3.0);
+  EXPECT_NEAR(wide.at(1.96), v, 1e-9);
+  EXPECT_NEAR(wide.at(2.14), v, 1e-9);
+  EXPECT_TRUE(std::isinf(wide.at(2.16)));
+  // A share brakes for that share of the excess.
+  const auto shallow = bench::remembered_ceiling(log_with({}), knotted, kLimits, {0.0, 0.25}, 3.0);
+  EXPECT_NEAR(shallow.at(2.05), speed_at(0.2), 1e-9);
+}
+
+TEST(PreviewFloor, AKnotRememberedInItsPlaceIsCutAtTheLimit) {
+  const plant_sim::LogProfile knotted = log_with({{2.0, 0.1, 1.8}});
+  const bench::Metrics reactive = bench::causal_floor(knotted, first_order_saw(), kLimits, kDrive);
+  const auto plan = bench::remembered_ceiling(knotted, knotted, kLimits, {0.0, 1.0}, 3.0);
+  const bench::Metrics previewed = bench::causal_floor(knotted, first_order_saw(), kLimits, kDrive,
+                                                       bench::kFloorDetectionDelayS, &plan);
+  ASSERT_TRUE(previewed.cut_complete);
+  EXPECT_GT(reactive.current_peak_a, kLimitA + 1.0);
+  EXPECT_LT(previewed.current_peak_a, kLimitA + 0.01);
+  EXPECT_LT(previewed.overcurrent_a_s, 0.01 * reactive.overcurrent_a_s);
+  // The oracle's time less the ramps: braking before the knot is what the oracle does.
+  EXPECT_GT(previewed.throughput_ratio, reactive.throughput_ratio - 0.01);
+}
+
+TEST(PreviewFloor, ARememberedKnotThatIsNotThereCostsTimeOnly) {
+  const plant_sim::LogProfile clear = log_with({});
+  const auto plan =
+      bench::remembered_ceiling(clear, log_with({{2.0, 0.1, 1.8}}), kLimits, {0.05, 1.0}, 3.0);
+  const bench::Metrics free = bench::causal_floor(clear, first_order_saw(), kLimits, kDrive);
+  const bench::Metrics held = bench::causal_floor(clear, first_order_saw(), kLimits, kDrive,
+                                                  bench::kFloorDetectionDelayS, &plan);
+  EXPECT_LT(held.overcurrent_a_s, 1e-6);
+  EXPECT_LT(held.throughput_ratio, free.throughput_ratio - 0.005);
 }
 
 }  // namespace

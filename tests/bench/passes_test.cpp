@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iterator>
 #include <string>
 
+#include "bench/knot_report.hpp"
 #include "bench/metrics.hpp"
 #include "bench/outputs.hpp"
 #include "plant_sim/log_profile.hpp"
@@ -59,6 +61,33 @@ TEST(WholeLog, EveryPassIsCutOnItsOwnPlane) {
   EXPECT_EQ(merged.metrics.knot_totals.count, knots);
   EXPECT_GT(knots, 0U);
   EXPECT_NEAR(merged.metrics.knot_totals.overcurrent_a_s, knot_overcurrent, 1e-12);
+}
+
+// From the second pass on, a run that keeps its trace has the preview floor with every
+// plan (preview_floor.hpp), and the whole log's later passes take them together: a
+// remembered knot braked for in full over its window costs the floor knots' overcurrent,
+// and time.
+TEST(WholeLog, LaterPassesHaveThePreviewFloor) {
+  const plant_sim::Scenario s = scenario("whorled-log");
+  const auto passes = bench::run_passes(s, bench::Controller::self_tuning, true);
+  ASSERT_GT(passes.size(), 2U);
+  EXPECT_TRUE(passes[0].preview_floors.empty());
+  for (std::size_t k = 1; k < passes.size(); ++k) {
+    EXPECT_EQ(passes[k].preview_floors.size(), std::size(bench::kPreviewPlans)) << k;
+  }
+  const bench::LaterPasses later = bench::later_passes(passes);
+  ASSERT_EQ(later.preview_floors.size(), std::size(bench::kPreviewPlans));
+  const bench::PreviewFloorTotals& robust = later.preview_floors.back();
+  ASSERT_EQ(robust.plan.window_m, 0.13);
+  ASSERT_EQ(robust.plan.depth_share, 1.0);
+  EXPECT_EQ(robust.remembered.count, later.floor_remembered.count);
+  EXPECT_LT(robust.remembered.overcurrent_a_s, 0.1 * later.floor_remembered.overcurrent_a_s);
+  EXPECT_LT(robust.remembered.peak_a, later.floor_remembered.peak_a);
+  EXPECT_LT(robust.throughput_ratio, later.throughput_ratio);
+  const nlohmann::json j = bench::later_passes_json(later);
+  ASSERT_EQ(j["preview_floors"].size(), std::size(bench::kPreviewPlans));
+  EXPECT_EQ(j["preview_floors"][0]["window_cm"], 0.0);
+  EXPECT_EQ(j["preview_floors"].back()["depth_share"], 1.0);
 }
 
 // A single-pass scenario is a breakdown of one pass: the same run as run_scenario's.

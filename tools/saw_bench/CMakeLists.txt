@@ -4,7 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 add_library(bench_core STATIC
   src/qemu_saw.cpp src/metrics.cpp src/knot_metrics.cpp src/knot_report.cpp src/constant_feed.cpp src/constant_feed_run.cpp src/run.cpp src/true_gain.cpp
-  src/speed_lag_truth.cpp src/causal_floor.cpp
+  src/speed_lag_truth.cpp src/causal_floor.cpp src/preview_floor.cpp
   src/machine_spread.cpp
   src/cli.cpp src/log_features.cpp src/whole_log_draw.cpp src/outputs.cpp src/population.cpp src/qemu_link.cpp
   src/passes.cpp src/mill_link.cpp src/fault_matrix.cpp src/fault_cases.cpp src/fault_cases_system.cpp src/fault_report.cpp)

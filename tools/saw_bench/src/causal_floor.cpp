@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <vector>
 
 #include "plant_sim/saw_load.hpp"
@@ -29,8 +30,17 @@ DriveAbility drive_ability(const plant_sim::DriveParameters& d, double moving_ma
           d.converter.current_loop_lag_s};
 }
 
+double SpeedCeiling::at(double x_m) const {
+  const double i = std::floor(x_m / step_m);
+  if (!(i >= 0.0) || i >= static_cast<double>(speed_m_s.size())) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return speed_m_s[static_cast<std::size_t>(i)];
+}
+
 Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec& saw,
-                     const RunLimits& limits, const DriveAbility& drive, double detection_delay_s) {
+                     const RunLimits& limits, const DriveAbility& drive, double detection_delay_s,
+                     const SpeedCeiling* ceiling) {
   plant_sim::SawLoad load(saw);
   for (long k = 0; k < std::lround(kIdleS / kPlantStepS); ++k) {
     load.step(kPlantStepS, 0.0);
@@ -56,11 +66,13 @@ Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec&
     // In the air before a plane's wood it comes down to the entry speed there in time,
     // as a controller that knows where the scanned wood starts does.
     const double to_wood_m = log.wood_from_m() - seen.front();
-    const double target =
+    const double reactive =
         to_wood_m > 0.0
             ? std::min(oracle_speed_m_s(log, limits, seen.front()),
                        std::sqrt(entry_m_s * entry_m_s + 2.0 * drive.braking_m_s2 * to_wood_m))
             : oracle_speed_m_s(log, limits, seen.front());
+    const double target =
+        ceiling != nullptr ? std::min(reactive, ceiling->at(x + v * drive.torque_lag_s)) : reactive;
     ends_at += std::clamp(target - ends_at, -drive.braking_m_s2 * kPlantStepS,
                           drive.acceleration_m_s2 * kPlantStepS);
     v += (ends_at - v) * follow;

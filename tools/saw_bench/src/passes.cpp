@@ -92,6 +92,7 @@ RunResult merged_run(const std::vector<RunResult>& passes, const plant_sim::Scen
   r.link_log.clear();
   r.late_floors.clear();
   r.operator_floors.clear();
+  r.preview_floors.clear();
   const Breakdown b = breakdown(passes, s);
   r.sim_time_s = 0.0;
   r.wall_time_s = 0.0;

@@ -13,6 +13,7 @@
 #include "bench/causal_floor.hpp"
 #include "bench/constant_feed.hpp"
 #include "bench/mill_link.hpp"
+#include "bench/preview_floor.hpp"
 #include "bench/qemu_saw.hpp"
 #include "bench/speed_lag_truth.hpp"
 #include "bench/true_gain.hpp"
@@ -330,7 +331,7 @@ void record_step(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, Ru
 // detection after one 5 ms sample, and with a trace also at kLateFloorDelaysS, with the
 // drive's acceleration and with the firmware's.
 void add_floors(const plant_sim::Sawmill& plant, const plant_sim::LogProfile& log, bool late_too,
-                RunResult& r) {
+                const plant_sim::LogProfile* before, RunResult& r) {
   const DriveAbility drive =
       drive_ability(plant.drive().parameters(), plant.moving_mass_kg(), r.limits.current_limit_a);
   r.floor = causal_floor(log, plant.scenario().saw, r.limits, drive);
@@ -346,12 +347,21 @@ void add_floors(const plant_sim::Sawmill& plant, const plant_sim::LogProfile& lo
   for (const double delay_s : kLateFloorDelaysS) {
     r.operator_floors.push_back(causal_floor(log, plant.scenario().saw, r.limits, kept, delay_s));
   }
+  if (before == nullptr) {
+    return;
+  }
+  for (const PreviewPlan& p : kPreviewPlans) {
+    const SpeedCeiling plan = remembered_ceiling(log, *before, r.limits, p, drive.braking_m_s2);
+    r.preview_floors.push_back(
+        causal_floor(log, plant.scenario().saw, r.limits, drive, kFloorDetectionDelayS, &plan));
+  }
 }
 
 // From START to the return after the tail stop, within a generous budget.
 // `start` is START for a log's first pass, NEXT for each after it.
 void cut_the_log(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, RunResult& r,
-                 const std::string& start = "START") {
+                 const std::string& start = "START",
+                 const plant_sim::LogProfile* before = nullptr) {
   std::vector<Sample> samples;
   samples.reserve(static_cast<std::size_t>(60000));
   double kj_estimate = 0.0;
@@ -387,7 +397,7 @@ void cut_the_log(rig::VirtualSaw& saw, const TrueGain& gain, bool keep_trace, Ru
   }
   r.metrics = compute_metrics(samples, log, r.limits);
   r.true_no_load_current_a = saw.plant().saw().no_load_current_a();
-  add_floors(saw.plant(), log, keep_trace, r);
+  add_floors(saw.plant(), log, keep_trace, before, r);
   r.sim_time_s = saw.plant().truth().time_s - start_s;
 }
 
@@ -419,19 +429,21 @@ std::vector<RunResult> run_passes_on(rig::VirtualSaw& saw, const plant_sim::Scen
     passes[0].link_log = saw.link_log();
     return passes;
   }
-  const auto timed_cut = [&](RunResult& r, const std::string& start) {
+  const auto timed_cut = [&](RunResult& r, const std::string& start,
+                             const plant_sim::LogProfile* before) {
     const auto wall_start = std::chrono::steady_clock::now();
-    cut_the_log(saw, *gain, keep_trace, r, start);
+    cut_the_log(saw, *gain, keep_trace, r, start, before);
     r.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
-  timed_cut(passes[0], "START");
+  timed_cut(passes[0], "START", nullptr);
   const std::size_t count = plant_sim::LogProfile::passes(scenario.log);
   for (std::size_t k = 1; k < count && completed_without_stop(passes.back()); ++k) {
+    const plant_sim::LogProfile before = saw.plant().log();
     saw.plant().set_pass(k);
     RunResult next;
     next.limits = passes.front().limits;
-    timed_cut(next, "NEXT");
+    timed_cut(next, "NEXT", &before);
     passes.push_back(std::move(next));
   }
   passes.back().link_log = saw.link_log();

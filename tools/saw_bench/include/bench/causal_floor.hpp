@@ -11,6 +11,8 @@
 // motor. The floor's run is judged by compute_metrics, as the firmware's is.
 #pragma once
 
+#include <vector>
+
 #include "bench/metrics.hpp"
 #include "plant_sim/drive.hpp"
 #include "plant_sim/log_profile.hpp"
@@ -36,9 +38,19 @@ inline constexpr double kFloorDetectionDelayS = 0.005;
 // (docs/plant.md).
 inline constexpr double kLateFloorDelaysS[] = {0.015, 0.025, 0.035, 0.045, 0.065, 0.1};
 
-// The floor's run from 5 cm before the log's face to its end.
+// A plan the floor's feed may not exceed along the log, every `step_m` from its face
+// (preview_floor.hpp); none before the face or past the plan's end.
+struct SpeedCeiling {
+  double step_m = 1e-3;
+  std::vector<double> speed_m_s;
+  double at(double x_m) const;
+};
+
+// The floor's run from 5 cm before the log's face to its end; with a ceiling, it is held
+// under the ceiling where the carriage will be when its torque answers.
 Metrics causal_floor(const plant_sim::LogProfile& log, const plant_sim::SawSpec& saw,
                      const RunLimits& limits, const DriveAbility& drive,
-                     double detection_delay_s = kFloorDetectionDelayS);
+                     double detection_delay_s = kFloorDetectionDelayS,
+                     const SpeedCeiling* ceiling = nullptr);
 
 }  // namespace bench

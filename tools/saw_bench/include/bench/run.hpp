@@ -93,6 +93,9 @@ struct RunResult {
   // firmware's other values before the run, and the lower of it and the drive's.
   double operator_acceleration_m_s2 = 0.0;
   std::vector<Metrics> operator_floors;
+  // From a whole log's second pass, with a trace: the preview floor with each of
+  // kPreviewPlans (preview_floor.hpp), remembering the pass before.
+  std::vector<Metrics> preview_floors;
   bool stopping_fault = false;  // one of them stops the cut (not a warning)
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
