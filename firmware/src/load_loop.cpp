@@ -41,10 +41,10 @@ float measured_lag_s(const LoadSample& s, const Config& c) {
 
 // The gullet limit (control/gullet_limit.hpp) as a speed, over the tallest cut from the
 // blade to where it is two windows on at the feed limit: this window's bound and the
-// speed loop's answer to it, on the largest log within the scanner's accuracy. The scanned
-// log is a cone, so the height changes smoothly
-// and slowly (1 % over that distance on a steep taper), and the feed follows a falling
-// limit far inside its fall rate. 0: no limit, the pass's height not being known.
+// speed loop's answer to it, on the largest log within the scanner's accuracy. The
+// scanned log is a cone, so the height changes smoothly and slowly (1 % over that
+// distance on a steep taper), and the feed follows a falling limit far inside its fall
+// rate. 0: no limit, the pass's height not being known.
 float gullet_rpm(const TickWindow& w, const Config& c) {
   const PassGeometry& g = w.pass;
   if (!g.offset_known) {

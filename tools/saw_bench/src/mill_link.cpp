@@ -35,8 +35,17 @@ std::vector<std::string> blade_settings(const plant_sim::Scenario& s) {
           "SET gullet_fill " + link_number(b.fill)};
 }
 
+namespace {
+
+// A mill scans a log for a blade's gullets or for a pass outside one end's bark.
+bool sends_scan(const plant_sim::Scenario& s) {
+  return s.saw.blade || has_partial_pass(s.log);
+}
+
+}  // namespace
+
 std::string loaded_line(const plant_sim::Scenario& s) {
-  if (!s.saw.blade && !has_partial_pass(s.log)) {
+  if (!sends_scan(s)) {
     return "LOADED";
   }
   const plant_sim::LogScan scan = plant_sim::scan_log(s.log, s.sensors);
@@ -50,7 +59,7 @@ std::string loaded_line(const plant_sim::Scenario& s) {
 }
 
 std::vector<std::string> scanner_settings(const plant_sim::Scenario& s) {
-  if (loaded_line(s) == "LOADED") {
+  if (!sends_scan(s)) {
     return {};
   }
   return {"SET scan_tolerance_cm " + link_number(s.sensors.scan_accuracy_cm)};
